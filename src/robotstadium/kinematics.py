@@ -1,0 +1,74 @@
+"""Forward kinematics of the Nao from its joint angles (the robot's own model, not the simulator's).
+
+Every link frame is expressed in the torso frame as a 4x4 homogeneous transform. The chain is
+built from `robotstadium.nao`: each joint sits at a fixed offset in its parent link and rotates
+about its axis; RHipYawPitch always equals LHipYawPitch (one motor).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from robotstadium import nao
+
+# Joints in an order where every parent link comes before its children.
+_CHAIN: tuple[nao.JointSpec, ...] = tuple(
+    [nao.JOINTS[n] for n in ("HeadYaw", "HeadPitch")]
+    + [nao.JOINTS[s + n] for s in "LR" for n in ("ShoulderPitch", "ShoulderRoll", "ElbowYaw", "ElbowRoll")]
+    + [nao.JOINTS["LHipYawPitch"], nao.R_HIP_YAW_PITCH]
+    + [nao.JOINTS[s + n] for s in "LR" for n in ("HipRoll", "HipPitch", "KneePitch", "AnklePitch", "AnkleRoll")]
+)
+
+
+def rotation_about(axis: tuple[float, float, float] | np.ndarray, angle_rad: float) -> np.ndarray:
+    """3x3 rotation matrix about a unit axis (Rodrigues)."""
+    a = np.asarray(axis, dtype=float)
+    a = a / np.linalg.norm(a)
+    k = np.array([[0, -a[2], a[1]], [a[2], 0, -a[0]], [-a[1], a[0], 0]])
+    return np.eye(3) + np.sin(angle_rad) * k + (1 - np.cos(angle_rad)) * (k @ k)
+
+
+def transform(rotation: np.ndarray | None = None, translation=(0.0, 0.0, 0.0)) -> np.ndarray:
+    t = np.eye(4)
+    if rotation is not None:
+        t[:3, :3] = rotation
+    t[:3, 3] = translation
+    return t
+
+
+def _joint_value(joint_angles_rad: np.ndarray, name: str) -> float:
+    if name == "RHipYawPitch":
+        name = "LHipYawPitch"
+    return float(joint_angles_rad[nao.JOINT_INDEX[name]])
+
+
+def link_transforms(joint_angles_rad: np.ndarray) -> dict[str, np.ndarray]:
+    """Pose of every link's joint frame in the torso frame."""
+    frames = {"torso": np.eye(4)}
+    for j in _CHAIN:
+        local = transform(rotation_about(j.axis, _joint_value(joint_angles_rad, j.name)), nao.JOINT_OFFSETS_M[j.name])
+        frames[j.link] = frames[j.parent_link] @ local
+    return frames
+
+
+def sole_transforms(joint_angles_rad: np.ndarray) -> dict[str, np.ndarray]:
+    """Pose of each sole (the ground contact point under the ankle) in the torso frame."""
+    frames = link_transforms(joint_angles_rad)
+    down = transform(translation=(0.0, 0.0, -nao.FOOT_HEIGHT_M))
+    return {"left": frames["LFoot"] @ down, "right": frames["RFoot"] @ down}
+
+
+def camera_transform(joint_angles_rad: np.ndarray, camera: str = "CameraTop") -> np.ndarray:
+    """Camera frame in the torso frame: x along the optical axis, y left, z up (Nao convention)."""
+    head = link_transforms(joint_angles_rad)["head"]
+    tilt = rotation_about((0, 1, 0), nao.CAMERA_TILT_RAD[camera])
+    return head @ transform(tilt, nao.CAMERA_OFFSETS_M[camera])
+
+
+def centre_of_mass(joint_angles_rad: np.ndarray) -> np.ndarray:
+    """Whole-body centre of mass (m) in the torso frame."""
+    frames = link_transforms(joint_angles_rad)
+    total = np.zeros(3)
+    for link, (mass_kg, com) in nao.LINK_MASSES.items():
+        total += mass_kg * (frames[link] @ np.array([*com, 1.0]))[:3]
+    return total / nao.TOTAL_MASS_KG

@@ -1,0 +1,163 @@
+"""Representations: the plain, frozen data that flows between the stages.
+
+camera image -> Percepts -> (RobotPose, BallEstimate) -> behavior -> MotionRequest -> ActuatorCommand
+
+`SensorFrame` and `ActuatorCommand` are the whole boundary between robot and world (SPEC section 5):
+the player reads the first and writes the second, nothing else. Joint arrays are always in
+`robotstadium.nao.JOINT_NAMES` order. Arrays inside frozen dataclasses are never mutated.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import Literal, Mapping
+
+import numpy as np
+
+from robotstadium import nao
+
+FallState = Literal["upright", "fallen_front", "fallen_back", "falling"]
+
+
+# --- the robot/world boundary ------------------------------------------------------------------
+@dataclass(frozen=True, eq=False)
+class CameraImage:
+    camera: str  # "CameraTop" or "CameraBottom"
+    pixels_rgb: np.ndarray  # (height, width, 3) uint8
+    time_s: float
+    #: the joint angles at the moment the image was taken (the camera pose is computed from them)
+    joint_angles_rad: np.ndarray
+    hfov_rad: float = nao.CAMERA_HFOV_RAD
+
+    @property
+    def width_px(self) -> int:
+        return int(self.pixels_rgb.shape[1])
+
+    @property
+    def height_px(self) -> int:
+        return int(self.pixels_rgb.shape[0])
+
+
+@dataclass(frozen=True, eq=False)
+class SensorFrame:
+    time_s: float
+    joint_angles_rad: np.ndarray  # (21,)
+    accelerometer_mps2: np.ndarray  # (3,) torso frame, includes gravity (+9.81 z when upright)
+    gyro_radps: np.ndarray  # (3,) torso frame
+    inertial_roll_rad: float
+    inertial_pitch_rad: float
+    foot_pressure_n: np.ndarray  # (8,) in nao.FSR_NAMES order
+    images: Mapping[str, CameraImage] = field(default_factory=dict)  # only cameras with a new frame
+    received: tuple[bytes, ...] = ()  # datagrams received since the last tick
+
+    def joint(self, name: str) -> float:
+        return float(self.joint_angles_rad[nao.JOINT_INDEX[name]])
+
+
+@dataclass(frozen=True, eq=False)
+class ActuatorCommand:
+    joint_targets_rad: np.ndarray  # (21,)
+    stiffness: np.ndarray  # (21,) 0 = limp .. 1 = full
+    cameras: tuple[str, ...] = ("CameraTop",)  # cameras the player wants frames from
+    send: tuple[bytes, ...] = ()  # datagrams to send
+
+    @staticmethod
+    def from_dicts(
+        targets_rad: Mapping[str, float],
+        stiffness: Mapping[str, float] | float = 1.0,
+        cameras: tuple[str, ...] = ("CameraTop",),
+        send: tuple[bytes, ...] = (),
+    ) -> "ActuatorCommand":
+        """Build from name -> value maps; unknown joint names raise, naming the joint."""
+        q = np.zeros(nao.JOINT_COUNT)
+        for name, value in targets_rad.items():
+            if name not in nao.JOINT_INDEX:
+                raise KeyError(f"unknown joint name {name!r} (known: {', '.join(nao.JOINT_NAMES)})")
+            q[nao.JOINT_INDEX[name]] = value
+        if isinstance(stiffness, Mapping):
+            s = np.zeros(nao.JOINT_COUNT)
+            for name, value in stiffness.items():
+                if name not in nao.JOINT_INDEX:
+                    raise KeyError(f"unknown joint name {name!r}")
+                s[nao.JOINT_INDEX[name]] = value
+        else:
+            s = np.full(nao.JOINT_COUNT, float(stiffness))
+        return ActuatorCommand(q, s, cameras, send)
+
+
+# --- perception --------------------------------------------------------------------------------
+@dataclass(frozen=True)
+class GoalPostPercept:
+    colour: str  # "yellow" | "blue"
+    side: Literal["left", "right", "unknown"]
+    bearing_rad: float  # in the robot (torso-projected-on-ground) frame, CCW from forward
+    image_x_px: float
+    distance_m: float | None = None  # when the post's foot is visible
+    head_yaw_rad: float = 0.0
+    head_pitch_rad: float = 0.0
+
+
+@dataclass(frozen=True)
+class BeaconPercept:
+    name: str  # "beacon_left" (+y) | "beacon_right" (-y)
+    bearing_rad: float
+    image_x_px: float
+    distance_m: float | None = None
+
+
+@dataclass(frozen=True)
+class BallPercept:
+    x_m: float  # on the ground, robot frame
+    y_m: float
+    image_x_px: float
+    image_y_px: float
+    radius_px: float
+    bearing_rad: float
+
+    @property
+    def distance_m(self) -> float:
+        return math.hypot(self.x_m, self.y_m)
+
+
+@dataclass(frozen=True)
+class Percepts:
+    time_s: float
+    camera: str
+    posts: tuple[GoalPostPercept, ...] = ()
+    beacons: tuple[BeaconPercept, ...] = ()
+    ball: BallPercept | None = None
+    head_yaw_rad: float = 0.0
+    head_pitch_rad: float = 0.0
+
+
+# --- world model -------------------------------------------------------------------------------
+@dataclass(frozen=True)
+class RobotPose:
+    x_m: float
+    y_m: float
+    theta_rad: float
+    std_xy_m: float = math.inf
+    std_theta_rad: float = math.inf
+    valid: bool = False
+
+
+@dataclass(frozen=True)
+class BallEstimate:
+    x_m: float  # field frame
+    y_m: float
+    vx_mps: float = 0.0
+    vy_mps: float = 0.0
+    std_m: float = math.inf
+    last_seen_s: float = -math.inf
+    valid: bool = False
+
+
+# --- motion ------------------------------------------------------------------------------------
+@dataclass(frozen=True)
+class Odometry:
+    """Accumulated own-motion estimate in the robot's odometry frame (never ground truth)."""
+
+    x_m: float = 0.0
+    y_m: float = 0.0
+    theta_rad: float = 0.0
