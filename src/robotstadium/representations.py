@@ -161,3 +161,56 @@ class Odometry:
     x_m: float = 0.0
     y_m: float = 0.0
     theta_rad: float = 0.0
+
+
+MotionKind = Literal["stand", "walk", "walk_to", "turn", "kick", "get_up", "stop"]
+HeadKind = Literal["fixed", "sweep", "track", "keep"]
+
+
+@dataclass(frozen=True)
+class HeadRequest:
+    """What the neck should do. `track` keeps an image point at the centre of the image."""
+
+    kind: HeadKind = "keep"
+    yaw_rad: float = 0.0  # for "fixed"
+    pitch_rad: float = 0.0  # for "fixed"; for "sweep" the elevation to sweep at
+    target_image_x: float = 0.0  # for "track": target offset from the image centre, -1..1 of half-width
+    target_image_y: float = 0.0  # for "track": -1..1 of half-height, + down
+    camera: str = "CameraTop"
+
+
+@dataclass(frozen=True)
+class MotionRequest:
+    """What the behavior asks of the motion layer, every tick.
+
+    kind: stand | walk (velocities) | walk_to (relative target, the paper's gait rule) | turn (in
+    place, by dtheta) | kick (foot + style) | get_up | stop (clean stop, then stand).
+    A request is identified by its `request_id`: a new id starts the motion anew; the same id
+    repeated every tick continues it.
+    """
+
+    kind: MotionKind = "stand"
+    vx_mps: float = 0.0
+    vy_mps: float = 0.0
+    vtheta_radps: float = 0.0
+    dx_m: float = 0.0
+    dy_m: float = 0.0
+    dtheta_rad: float = 0.0
+    kick_foot: Literal["left", "right"] = "right"
+    kick_style: Literal["forward", "side"] = "forward"
+    head: HeadRequest = field(default_factory=HeadRequest)
+    request_id: int = 0
+
+
+@dataclass(frozen=True)
+class MotionStatus:
+    motion: str  # the motion currently executing, e.g. "walk", "kick_right", "get_up_back"
+    done: bool  # the last requested motion has finished
+    fallen: FallState = "upright"
+    odometry: Odometry = field(default_factory=Odometry)
+    request_id: int = 0
+    refused: str | None = None  # why the last request was refused (during a fall or a get-up)
+    clamped: tuple[str, ...] = ()  # which request fields were clamped to the limits
+    head_yaw_rad: float = 0.0
+    head_pitch_rad: float = 0.0
+    sweep_index: int = 0  # how many sweep positions have been visited in the current sweep
