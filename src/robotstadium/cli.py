@@ -28,6 +28,7 @@ def _register() -> None:
         "robotstadium.perception.commands",
         "robotstadium.behavior.commands",
         "robotstadium.gamecontroller.commands",
+        "robotstadium.tools.perception_commands",
         "robotstadium.experiments.commands",
     ):
         try:

@@ -1,0 +1,1 @@
+"""Tools that need the stadium: calibration and benchmarks (never imported by the player)."""
