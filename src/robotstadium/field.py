@@ -74,8 +74,11 @@ class FieldConfig:
         return self.half_length_m if colour == "yellow" else -self.half_length_m
 
     def goal_posts(self, colour: GoalColour) -> dict[str, tuple[float, float]]:
-        """Post centres keyed 'left'/'right' as seen by a player attacking that goal."""
-        x = self.goal_x_m(colour)
+        """Post centres keyed 'left'/'right' as seen by a player attacking that goal.
+
+        The posts stand just behind the goal line: their front faces touch its outer edge."""
+        sign = 1.0 if colour == "yellow" else -1.0
+        x = self.goal_x_m(colour) + sign * self.goal_post_diameter_m / 2
         y = self.post_centre_y_m
         if colour == "yellow":  # attacker faces +x: left is +y
             return {"left": (x, y), "right": (x, -y)}
