@@ -1,0 +1,53 @@
+"""`robotstadium fsm`: draw a role's automaton from the table the robot runs."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import typer
+
+from robotstadium.behavior.diagram import FORMATS, render
+from robotstadium.behavior.fsm import AutomatonTable
+from robotstadium.behavior.field_player_table import FIELD_PLAYER_TABLE
+from robotstadium.behavior.goalkeeper_table import GOALKEEPER_TABLE
+
+TABLES: dict[str, AutomatonTable] = {
+    "field_player": FIELD_PLAYER_TABLE,
+    "goalkeeper": GOALKEEPER_TABLE,
+}
+
+
+def _fail(message: str) -> None:
+    typer.echo(f"error: {message}", err=True)
+    raise typer.Exit(2)
+
+
+def fsm(
+    fmt: str = typer.Option("mermaid", "--format", help="mermaid | dot"),
+    role: str = typer.Option("field_player", "--role", help="field_player | goalkeeper"),
+    out: Path | None = typer.Option(None, "--out", help="also write the diagram to this file"),
+    as_json: bool = typer.Option(False, "--json", help="a summary as one JSON object on the last line"),
+) -> None:
+    """Draw the behavior automaton (states, events and their meanings) as Mermaid or DOT."""
+    if fmt not in FORMATS:
+        _fail(f"unknown --format {fmt!r} (known: {', '.join(FORMATS)})")
+    if role not in TABLES:
+        _fail(f"unknown --role {role!r} (known: {', '.join(TABLES)})")
+    table = TABLES[role]
+    text = render(table, fmt)
+    if out is not None:
+        try:
+            out.parent.mkdir(parents=True, exist_ok=True)
+            out.write_text(text)
+        except OSError as exc:
+            _fail(f"cannot write {out}: {exc.strerror or exc}")
+    typer.echo(text, nl=False)
+    if as_json:
+        typer.echo(json.dumps({"role": role, "format": fmt, "states": len(table.states),
+                               "events": len(table.events), "transitions": len(table.transitions),
+                               "initial": table.initial, "out": str(out) if out else None}))
+
+
+def register(app: typer.Typer) -> None:
+    app.command("fsm")(fsm)
