@@ -96,6 +96,25 @@ class GoalPostPercept:
     distance_m: float | None = None  # when the post's foot is visible
     head_yaw_rad: float = 0.0
     head_pitch_rad: float = 0.0
+    #: the post's vertical extent in the image (rows), its width, and its centre on the ground in
+    #: the robot frame when the foot is visible
+    image_top_px: float | None = None
+    image_bottom_px: float | None = None
+    width_px: float | None = None
+    position_m: tuple[float, float] | None = None
+
+
+@dataclass(frozen=True)
+class GoalPercept:
+    """Both posts of one goal in one image (the paper's case (i))."""
+
+    colour: str  # "yellow" | "blue"
+    left: GoalPostPercept
+    right: GoalPostPercept
+
+    @property
+    def centre_bearing_rad(self) -> float:
+        return 0.5 * (self.left.bearing_rad + self.right.bearing_rad)
 
 
 @dataclass(frozen=True)
@@ -129,6 +148,7 @@ class Percepts:
     ball: BallPercept | None = None
     head_yaw_rad: float = 0.0
     head_pitch_rad: float = 0.0
+    goals: tuple[GoalPercept, ...] = ()  # goals whose two posts are both in this image
 
 
 # --- world model -------------------------------------------------------------------------------
