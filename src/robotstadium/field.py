@@ -21,7 +21,7 @@ COLOURS_RGBA: dict[str, tuple[float, float, float, float]] = {
     "cyan": (0.0, 0.85, 0.85, 1.0),
     "magenta": (0.85, 0.0, 0.75, 1.0),
     "robot_grey": (0.22, 0.22, 0.24, 1.0),
-    "net_grey": (0.55, 0.55, 0.55, 0.35),
+    "net_grey": (0.85, 0.85, 0.85, 0.3),
 }
 
 

@@ -1,0 +1,60 @@
+"""Headless OpenGL for MuJoCo's renderer: EGL first, then OSMesa; a clear error when neither works."""
+
+from __future__ import annotations
+
+import os
+import subprocess
+import sys
+
+_CHOSEN: str | None = None
+_PACKAGES = {"egl": "libegl1 libegl-mesa0 libgl1-mesa-dri", "osmesa": "libosmesa6"}
+
+
+class RenderingUnavailable(RuntimeError):
+    pass
+
+
+def _probe(backend: str) -> str | None:
+    """Try to create a context in a child process (a failed GL init can poison this one)."""
+    code = (
+        "import mujoco\n"
+        "m = mujoco.MjModel.from_xml_string('<mujoco><worldbody><geom size=\"1\"/></worldbody></mujoco>')\n"
+        "r = mujoco.Renderer(m, 8, 8); r.render()\n"
+    )
+    env = dict(os.environ, MUJOCO_GL=backend, PYOPENGL_PLATFORM=backend)
+    try:
+        res = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True, timeout=60)
+    except subprocess.TimeoutExpired:
+        return "timed out creating a context"
+    if res.returncode == 0:
+        return None
+    lines = (res.stderr or res.stdout).strip().splitlines()
+    return lines[-1] if lines else f"exit code {res.returncode}"
+
+
+def choose_backend() -> str:
+    """Pick and export MUJOCO_GL before mujoco's renderer is first used. Cached per process."""
+    global _CHOSEN
+    if _CHOSEN:
+        return _CHOSEN
+    if "mujoco" in sys.modules and os.environ.get("MUJOCO_GL") is None:
+        raise RenderingUnavailable("mujoco was imported before robotstadium.stadium: set MUJOCO_GL=egl or osmesa")
+    wanted = os.environ.get("MUJOCO_GL")
+    candidates = [wanted] if wanted in ("egl", "osmesa", "glfw") else ["egl", "osmesa"]
+    reasons = []
+    for backend in candidates:
+        if backend in ("egl", "osmesa") and os.environ.get("ROBOTSTADIUM_GL_CHECKED") != backend:
+            why = _probe(backend)
+            if why is not None:
+                reasons.append(f"{backend}: {why} (Debian package(s): {_PACKAGES.get(backend, '?')})")
+                continue
+        os.environ["MUJOCO_GL"] = backend
+        os.environ["PYOPENGL_PLATFORM"] = backend
+        os.environ["ROBOTSTADIUM_GL_CHECKED"] = backend  # child processes need not probe again
+        # llvmpipe's threads only compete with physics on a small machine
+        os.environ.setdefault("LP_NUM_THREADS", "1")
+        _CHOSEN = backend
+        return backend
+    raise RenderingUnavailable(
+        "no headless OpenGL backend works. " + "; ".join(reasons) + ". Run `make setup` as root to install them."
+    )

@@ -1,0 +1,92 @@
+"""Ground truth of the stadium: for the referee, the evaluation and the tests, never for a player."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import TYPE_CHECKING
+
+import mujoco
+import numpy as np
+
+if TYPE_CHECKING:
+    from robotstadium.stadium.simulation import Simulation
+
+
+def quat_to_rpy(q: np.ndarray) -> tuple[float, float, float]:
+    """Roll, pitch, yaw (rad, ZYX convention) of a unit quaternion (w, x, y, z)."""
+    w, x, y, z = (float(v) for v in q)
+    roll = math.atan2(2 * (w * x + y * z), 1 - 2 * (x * x + y * y))
+    pitch = math.asin(max(-1.0, min(1.0, 2 * (w * y - z * x))))
+    yaw = math.atan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z))
+    return roll, pitch, yaw
+
+
+@dataclass(frozen=True)
+class RobotTruth:
+    x_m: float
+    y_m: float
+    theta_rad: float  # heading of the torso's x axis projected on the ground
+    torso_height_m: float
+    roll_rad: float
+    pitch_rad: float
+    upright: bool  # torso within 45 deg of vertical
+    body_on_ground: bool  # some part other than the soles touches the carpet
+
+
+@dataclass(frozen=True)
+class BallTruth:
+    x_m: float
+    y_m: float
+    z_m: float
+    vx_mps: float
+    vy_mps: float
+    vz_mps: float
+
+    @property
+    def speed_mps(self) -> float:
+        return math.sqrt(self.vx_mps**2 + self.vy_mps**2 + self.vz_mps**2)
+
+
+@dataclass(frozen=True)
+class WorldTruth:
+    time_s: float
+    robots: tuple[RobotTruth, ...]
+    ball: BallTruth
+
+
+def read_truth(sim: "Simulation") -> WorldTruth:
+    d, m = sim.data, sim.model
+    robots = []
+    on_ground = _bodies_on_ground(sim)
+    for r in range(sim.robot_count):
+        pos = d.qpos[sim._root_q[r]: sim._root_q[r] + 3]
+        quat = d.qpos[sim._root_q[r] + 3: sim._root_q[r] + 7]
+        rot = np.empty(9)
+        mujoco.mju_quat2Mat(rot, quat)
+        rot = rot.reshape(3, 3)
+        heading = math.atan2(rot[1, 0], rot[0, 0])
+        roll, pitch, _ = quat_to_rpy(quat)
+        robots.append(RobotTruth(float(pos[0]), float(pos[1]), heading, float(pos[2]), roll, pitch,
+                                 bool(rot[2, 2] > math.cos(math.radians(45))), r in on_ground))
+    b = d.qpos[sim._ball_q: sim._ball_q + 3]
+    v = d.qvel[sim._ball_v: sim._ball_v + 3]
+    return WorldTruth(float(sim.time_s), tuple(robots),
+                      BallTruth(float(b[0]), float(b[1]), float(b[2]), float(v[0]), float(v[1]), float(v[2])))
+
+
+def _bodies_on_ground(sim: "Simulation") -> set[int]:
+    """Robots with a non-sole geom in contact with the carpet."""
+    m, d = sim.model, sim.data
+    carpet = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_GEOM, "green_carpet")
+    soles = set(sim._foot_geoms)
+    out = set()
+    for k in range(d.ncon):
+        c = d.contact[k]
+        g = c.geom2 if c.geom1 == carpet else c.geom1 if c.geom2 == carpet else -1
+        if g < 0 or g in soles:
+            continue
+        name = mujoco.mj_id2name(m, mujoco.mjtObj.mjOBJ_GEOM, g) or ""
+        if name.startswith("r") and name[1:2].isdigit():
+            out.add(int(name[1: name.index("_")]))
+    return out
