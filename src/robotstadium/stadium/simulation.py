@@ -194,7 +194,7 @@ class Simulation:
         if bad.any():
             i = int(np.flatnonzero(bad)[0])
             raise ValueError(
-                f"robot {robot}: target {q[i]!r} rad for {nao.JOINT_NAMES[i]} is outside "
+                f"robot {robot}: target {float(q[i])!r} rad for {nao.JOINT_NAMES[i]} is outside "
                 f"[{nao.JOINT_LOWER_RAD[i]:.4f}, {nao.JOINT_UPPER_RAD[i]:.4f}] or not a number"
             )
 

@@ -1,0 +1,5 @@
+"""Shared test set-up."""
+
+# The stadium chooses the headless OpenGL backend (EGL, then OSMesa); that must happen before any
+# test module imports mujoco.
+import robotstadium.stadium  # noqa: F401
