@@ -1,0 +1,176 @@
+"""What the field player does in each state of Table I: one action per state -> MotionRequest.
+
+`enter` prepares a state's bookkeeping when an event leads into it; the action then runs every
+tick the state lasts. Internal phases (sweep, then turn; look for the post, then step) are the
+actions' own business: the automaton sees only the paper's events.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Callable
+
+from robotstadium.behavior import head, kick_plan
+from robotstadium.behavior.field_player_config import FieldPlayerConfig
+from robotstadium.behavior.field_player_guards import turn_done
+from robotstadium.behavior.geometry import (direction_rad, detour_waypoint, field_to_robot, kick_direction_rad,
+                                            post_heading_correction_rad, wrap_rad)
+from robotstadium.behavior.situation import FieldPlayerMemory, Situation
+from robotstadium.behavior.walk_control import walk_velocities
+from robotstadium.field import FieldConfig
+from robotstadium.representations import HeadRequest, MotionRequest
+
+Action = Callable[[Situation, FieldPlayerMemory, FieldPlayerConfig, FieldConfig], MotionRequest]
+LEVEL_HEAD = HeadRequest(kind="fixed", yaw_rad=0.0, pitch_rad=0.0)
+
+
+def _start_sweep(s: Situation, m: FieldPlayerMemory, c: FieldPlayerConfig) -> None:
+    m.start_phase("sweep", s.time_s)
+    m.sweep_target, m.pass_started_s = c.sweep_positions_per_pass, s.time_s
+
+
+def enter(state: str, event: str | None, s: Situation, m: FieldPlayerMemory, c: FieldPlayerConfig,
+          field: FieldConfig) -> None:
+    if state == "E1" and event == "T1":
+        m.attempts += 1
+        # Turn towards the post not yet seen: with only the left post the goal extends right.
+        sign = -1.0 if set(m.posts) == {"left"} else 1.0
+        m.start_phase("turn", s.time_s)
+        m.turn_rad = sign * c.goal_search_turn_rad
+    elif state == "E1":
+        m.posts.clear()
+        m.located, m.attempts = None, 0
+        _start_sweep(s, m, c)
+    elif state == "E2":
+        m.located, m.located_source = None, "none"
+        m.start_phase("localize", s.time_s)
+    elif state == "E3" and event == "T4":
+        m.attempts += 1
+        if m.attempts % c.ball_passes_before_turn == 0:
+            m.start_phase("turn", s.time_s)
+            m.turn_rad = c.ball_search_turn_rad
+        else:  # the motion's sweep goes on with its next pass, 30 deg lower: no new request
+            m.sweep_target += c.sweep_positions_per_pass
+            m.pass_started_s = s.time_s
+    elif state == "E3":
+        m.attempts = 0
+        _start_sweep(s, m, c)
+    elif state == "E5":
+        m.start_phase("walk", s.time_s)
+        m.plan_ball = s.ball_field
+    elif state == "E6":
+        m.kick_style, m.kick_side_sign = kick_plan.choose_style(s, c, field)
+        m.kick_foot = kick_plan.choose_foot(m.kick_style, m.kick_side_sign, s.ball_rel)
+        m.heading_correction_rad, m.positioned_since_s = 0.0, None
+        m.start_phase("look_post" if s.pose is not None else "approach", s.time_s)
+    elif state == "E7":
+        m.kick_foot = kick_plan.choose_foot(m.kick_style, m.kick_side_sign, s.ball_rel)
+        m.start_phase("kick", s.time_s)
+    else:  # E4, E8
+        m.start_phase({"E4": "decide", "E8": "get_up"}[state], s.time_s)
+
+
+def _search(s: Situation, m: FieldPlayerMemory, c: FieldPlayerConfig, pitch_rad: float,
+            turn_head: HeadRequest) -> MotionRequest:
+    if m.phase == "turn":
+        if not turn_done(s, m, c):
+            return MotionRequest("turn", dtheta_rad=m.turn_rad, head=turn_head, request_id=m.request_id)
+        _start_sweep(s, m, c)
+    return MotionRequest("stand", head=head.sweep(pitch_rad), request_id=m.request_id)
+
+
+def act_e1(s, m, c, field) -> MotionRequest:
+    return _search(s, m, c, c.goal_sweep_pitch_rad, LEVEL_HEAD)
+
+
+def act_e2(s, m, c, field) -> MotionRequest:
+    # The triangulation itself is FieldPlayerBehavior's call of its injected function.
+    return MotionRequest("stand", head=HeadRequest(kind="keep"), request_id=m.request_id)
+
+
+def act_e3(s, m, c, field) -> MotionRequest:
+    # During the turn the bottom camera looks at the feet: the one place the sweeps do not see.
+    feet = HeadRequest(kind="fixed", pitch_rad=c.feet_look_pitch_rad, camera="CameraBottom")
+    return _search(s, m, c, c.ball_sweep_pitch_rad, feet)
+
+
+def act_e4(s, m, c, field) -> MotionRequest:
+    return MotionRequest("stand", head=head.follow_ball(s, m, c), request_id=m.request_id)
+
+
+def act_e5(s, m, c, field) -> MotionRequest:
+    look = head.follow_ball(s, m, c)
+    if s.ball_rel is None:
+        return MotionRequest("stand", head=look, request_id=m.request_id)
+    if s.pose is None or s.ball_field is None:  # never localised: straight at the ball
+        vx, vy, vth = walk_velocities(s.ball_rel, None, c.walk)
+        return MotionRequest("walk", vx, vy, vth, head=look, request_id=m.request_id)
+    if m.plan_ball is None or math.dist(m.plan_ball, s.ball_field) > c.replan_distance_m:
+        m.replans += m.plan_ball is not None  # the ball moved: a new path from here
+        m.plan_ball = s.ball_field
+    direction = kick_direction_rad(m.plan_ball, field, s.attack_colour)
+    robot = (s.pose.x_m, s.pose.y_m)
+    target = detour_waypoint(robot, m.plan_ball, direction, c.approach_behind_m, c.detour_radius_m)
+    if target is None:
+        target = (m.plan_ball[0] - c.approach_behind_m * math.cos(direction),
+                  m.plan_ball[1] - c.approach_behind_m * math.sin(direction))
+    vx, vy, vth = walk_velocities(field_to_robot(s.pose, *target), wrap_rad(direction - s.pose.theta_rad), c.walk)
+    return MotionRequest("walk", vx, vy, vth, head=look, request_id=m.request_id)
+
+
+def _look_for_first_post(s, m, c, field) -> MotionRequest | None:
+    """E6's first step (paper IV.B): find the nearer post and correct the heading with it."""
+    posts = field.goal_posts(s.attack_colour)
+    bearings = {side: wrap_rad(direction_rad((s.pose.x_m, s.pose.y_m), xy) - s.pose.theta_rad)
+                for side, xy in posts.items()}
+    first = min(bearings, key=lambda side: abs(bearings[side]))
+    for seen in sorted(s.posts_seen, key=lambda p: abs(wrap_rad(p.bearing_rad - bearings[first]))):
+        correction = post_heading_correction_rad(s.pose, posts[first], seen.bearing_rad)
+        if abs(correction) < c.max_post_correction_rad:
+            m.heading_correction_rad = correction
+        break
+    if s.posts_seen or s.phase_time_s > c.post_look_s:
+        m.start_phase("approach", s.time_s)
+        return None
+    return MotionRequest("stand", head=HeadRequest(kind="fixed", yaw_rad=bearings[first]), request_id=m.request_id)
+
+
+def act_e6(s, m, c, field) -> MotionRequest:
+    if m.phase == "look_post":
+        looking = _look_for_first_post(s, m, c, field)
+        if looking is not None:
+            return looking
+    look = head.follow_ball(s, m, c)
+    if s.ball_rel is None:
+        return MotionRequest("stand", head=look, request_id=m.request_id)
+    want = kick_plan.ball_target(m, c)
+    heading_error = kick_plan.heading_error_rad(s, m, c, field)
+    stance = kick_plan.stance(s, m, c, field)
+    by_ball = (s.ball_rel[0] - want[0], s.ball_rel[1] - want[1])
+    if stance is None or math.hypot(*by_ball) < c.fine_position_within_m:
+        target = by_ball  # close: the ball percept itself is the best reference
+    else:
+        direction = kick_direction_rad(s.ball_field, field, s.attack_colour)
+        detour = None
+        if m.kick_style == "forward":
+            detour = detour_waypoint((s.pose.x_m, s.pose.y_m), s.ball_field, direction, c.approach_behind_m,
+                                     c.detour_radius_m)
+        goal_point = detour if detour is not None else (stance.x_m, stance.y_m)
+        target = field_to_robot(s.pose, *goal_point)
+    vx, vy, vth = walk_velocities(target, heading_error, c.walk)
+    return MotionRequest("walk", vx, vy, vth, head=look, request_id=m.request_id)
+
+
+def act_e7(s, m, c, field) -> MotionRequest:
+    if s.motion.request_id == m.request_id and s.motion.refused and s.phase_time_s > c.kick_retry_s:
+        m.start_phase("kick", s.time_s)  # refused (still stepping, say): ask again with a new id
+    return MotionRequest("kick", kick_foot=m.kick_foot, kick_style=m.kick_style, head=head.follow_ball(s, m, c),
+                         request_id=m.request_id)
+
+
+def act_e8(s, m, c, field) -> MotionRequest:
+    return MotionRequest("get_up", head=LEVEL_HEAD, request_id=m.request_id)
+
+
+ACTIONS: dict[str, Action] = {"E1": act_e1, "E2": act_e2, "E3": act_e3, "E4": act_e4,
+                              "E5": act_e5, "E6": act_e6, "E7": act_e7, "E8": act_e8}

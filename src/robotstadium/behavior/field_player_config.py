@@ -1,0 +1,72 @@
+"""Every threshold of the field player's guards and actions, in one typed configuration.
+
+Values marked *(choice)* are the project's own where the paper is silent (SPEC: keep them in
+configuration, not scattered in code).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+from robotstadium import nao
+from robotstadium.behavior.walk_control import WalkControlConfig
+
+DEG = math.pi / 180.0
+
+
+@dataclass(frozen=True)
+class FieldPlayerConfig:
+    # --- head sweeps (E1, E3) --------------------------------------------------------------
+    #: sweep positions in one pass of the neck (motion.head_control: -120..120 deg in 40 deg steps)
+    sweep_positions_per_pass: int = 7
+    sweep_pass_timeout_s: float = 6.0  # a pass that reports no progress counts as done *(choice)*
+    goal_sweep_pitch_rad: float = 0.0  # the paper: optical axis horizontal to find the posts
+    goal_search_turn_rad: float = 40.0 * DEG  # E1: turn in place after a sweep without the goal
+    post_memory_s: float = 30.0  # remembered posts older than this are forgotten *(choice)*
+    #: two posts of unknown side this far apart in bearing are told apart by their order
+    min_post_separation_rad: float = 4.0 * DEG
+    turn_timeout_s: float = 8.0
+    # The motion's sweep adds the paper's 30 deg of elevation on every second pass by itself.
+    ball_sweep_pitch_rad: float = 0.0
+    #: E3: after this many failed passes (both elevations) turn in place, looking at the feet
+    ball_passes_before_turn: int = 2
+    ball_search_turn_rad: float = 180.0 * DEG  # *(choice)*: a pass covers about +-140 deg
+    feet_look_pitch_rad: float = 0.3  # bottom camera during the search turn: sees 0.1-0.6 m
+    # --- localisation (E2) -----------------------------------------------------------------
+    localize_timeout_s: float = 1.0  # then go on with the world model's pose, however poor
+    # --- ball (E3, E4, E5, E6) -------------------------------------------------------------
+    ball_close_m: float = 0.35  # E4: T7 below, T6 above
+    ball_at_feet_m: float = 0.35  # E5: T9 below
+    ball_lost_s: float = 3.0  # no sighting for this long: T8 *(choice)*
+    replan_distance_m: float = 0.15  # the ball moved this far from the plan: replan
+    bottom_camera_below_m: float = 0.7  # track the ball with the bottom camera nearer than this
+    image_width_px: int = nao.CAMERA_WIDTH_PX
+    image_height_px: int = nao.CAMERA_HEIGHT_PX
+    # --- approach and kick stance (E5, E6) -------------------------------------------------
+    approach_behind_m: float = 0.30  # E5 walks to this far behind the ball, on the kick line
+    detour_radius_m: float = 0.35  # pass the ball at this distance when on its goal side
+    kick_ball_ahead_m: float = 0.17  # forward kick: ball 0.15-0.2 m ahead of the torso
+    kick_foot_offset_y_m: float = nao.HIP_OFFSET_Y_M  # in front of the kicking foot
+    kick_tolerance_x_m: float = 0.03
+    kick_tolerance_y_m: float = 0.025
+    kick_heading_tolerance_rad: float = 10.0 * DEG
+    positioned_hold_s: float = 0.2  # inside the tolerances this long: T10
+    side_kick_enabled: bool = True
+    side_kick_window_rad: float = 20.0 * DEG  # goal direction within 90 +- this: side kick
+    side_kick_ball_ahead_m: float = 0.10
+    side_kick_ball_y_m: float = 0.0  # between the feet, at the inside of the kicking foot
+    fine_position_within_m: float = 0.3  # nearer the stance: steer by the ball percept itself
+    post_look_s: float = 0.8  # E6: look for the first post this long before stepping
+    max_post_correction_rad: float = 25.0 * DEG  # larger: the sighting is not that post
+    # --- kick and get-up (E7, E8) ----------------------------------------------------------
+    kick_timeout_s: float = 8.0
+    kick_retry_s: float = 0.5  # a refused kick is asked again after this
+    get_up_timeout_s: float = 15.0
+    # --- engine ----------------------------------------------------------------------------
+    #: E2 and E4 decide at once: several events may fire in one tick, at most this many
+    max_events_per_tick: int = 4
+    walk: WalkControlConfig = field(default_factory=WalkControlConfig)
+
+
+DEFAULT_FIELD_PLAYER = FieldPlayerConfig()

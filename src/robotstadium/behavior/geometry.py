@@ -1,0 +1,105 @@
+"""Plane geometry the behavior needs: frames, the goal centre, and where to stand to kick.
+
+Field frame per SPEC section 1; robot frame: x forward, y left, on the ground under the torso.
+Every function is pure and takes the field map explicitly.
+"""
+
+from __future__ import annotations
+
+import math
+
+from robotstadium.field import FieldConfig, GoalColour
+from robotstadium.representations import Odometry, RobotPose
+
+Point = tuple[float, float]
+
+
+def wrap_rad(angle_rad: float) -> float:
+    """Angle wrapped into [-pi, pi)."""
+    return (angle_rad + math.pi) % (2.0 * math.pi) - math.pi
+
+
+def field_to_robot(pose: RobotPose, x_m: float, y_m: float) -> Point:
+    dx, dy = x_m - pose.x_m, y_m - pose.y_m
+    c, s = math.cos(pose.theta_rad), math.sin(pose.theta_rad)
+    return (c * dx + s * dy, -s * dx + c * dy)
+
+
+def robot_to_field(pose: RobotPose, x_m: float, y_m: float) -> Point:
+    c, s = math.cos(pose.theta_rad), math.sin(pose.theta_rad)
+    return (pose.x_m + c * x_m - s * y_m, pose.y_m + s * x_m + c * y_m)
+
+
+def odometry_delta(then: Odometry, now: Odometry) -> RobotPose:
+    """The motion from `then` to `now`, written in the robot frame of `then` (as a relative pose)."""
+    c, s = math.cos(then.theta_rad), math.sin(then.theta_rad)
+    dx, dy = now.x_m - then.x_m, now.y_m - then.y_m
+    return RobotPose(c * dx + s * dy, -s * dx + c * dy, wrap_rad(now.theta_rad - then.theta_rad))
+
+
+def carry_pose(pose: RobotPose, then: Odometry, now: Odometry) -> RobotPose:
+    """A field pose fixed at odometry `then`, moved by the odometry since (dead reckoning)."""
+    delta = odometry_delta(then, now)
+    x, y = robot_to_field(pose, delta.x_m, delta.y_m)
+    return RobotPose(x, y, wrap_rad(pose.theta_rad + delta.theta_rad), pose.std_xy_m, pose.std_theta_rad, pose.valid)
+
+
+def carry_point(point_then: Point, then: Odometry, now: Odometry) -> Point:
+    """A robot-frame point seen at odometry `then`, written in the robot frame of `now`."""
+    delta = odometry_delta(then, now)
+    return field_to_robot(delta, *point_then)
+
+
+def goal_centre(field: FieldConfig, colour: GoalColour) -> Point:
+    posts = field.goal_posts(colour)
+    (lx, ly), (rx, ry) = posts["left"], posts["right"]
+    return ((lx + rx) / 2.0, (ly + ry) / 2.0)
+
+
+def direction_rad(start: Point, end: Point) -> float:
+    return math.atan2(end[1] - start[1], end[0] - start[0])
+
+
+def kick_direction_rad(ball: Point, field: FieldConfig, colour: GoalColour) -> float:
+    """From the ball to the goal centre: the paper's "first post plus the offset to the centre".
+
+    The first post's field position and the offset to the goal centre both come from the map, so
+    in the field frame their sum is the goal centre; the post sighting itself corrects the heading
+    (see `post_heading_correction_rad`).
+    """
+    return direction_rad(ball, goal_centre(field, colour))
+
+
+def post_heading_correction_rad(pose: RobotPose, post_field: Point, observed_bearing_rad: float) -> float:
+    """How much the pose's heading must turn so that the post appears where it was seen."""
+    expected = direction_rad((pose.x_m, pose.y_m), post_field) - pose.theta_rad
+    return wrap_rad(expected - observed_bearing_rad)
+
+
+def kick_stance(ball: Point, kick_dir_rad: float, ball_in_robot: Point, heading_offset_rad: float = 0.0) -> RobotPose:
+    """Where the torso stands so the ball sits at `ball_in_robot` with the kick going `kick_dir_rad`.
+
+    heading_offset_rad is the robot heading relative to the kick: 0 for a forward kick, -pi/2 when
+    the kick goes to the robot's left (side kick), +pi/2 when it goes to its right.
+    """
+    theta = wrap_rad(kick_dir_rad + heading_offset_rad)
+    c, s = math.cos(theta), math.sin(theta)
+    bx, by = ball_in_robot
+    return RobotPose(ball[0] - (c * bx - s * by), ball[1] - (s * bx + c * by), theta)
+
+
+def detour_waypoint(robot: Point, ball: Point, kick_dir_rad: float, behind_m: float, radius_m: float) -> Point | None:
+    """A point beside the ball to walk to first when the robot is not yet behind it, else None.
+
+    Walking straight to a stance behind the ball from its goal side would push the ball the wrong
+    way; the waypoint takes the robot around it on the side it already is.
+    """
+    ux, uy = math.cos(kick_dir_rad), math.sin(kick_dir_rad)
+    rx, ry = robot[0] - ball[0], robot[1] - ball[1]
+    along = rx * ux + ry * uy  # > 0: robot on the goal side of the ball
+    across = -rx * uy + ry * ux
+    if along < -0.5 * behind_m:  # half: the waypoint itself counts as behind, no hovering there
+        return None
+    side = 1.0 if across >= 0.0 else -1.0
+    # Beside the ball and a little behind it, so the next leg ends facing the goal.
+    return (ball[0] + side * radius_m * -uy - behind_m * ux, ball[1] + side * radius_m * ux - behind_m * uy)

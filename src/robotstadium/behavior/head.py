@@ -1,0 +1,59 @@
+"""Where the field player points its head: sweeps to search, tracking to keep the ball in view.
+
+Tracking sends the ball's offset from the image centre with the time of the image, so the neck
+corrects from the head angles of that moment (motion.head_control). When the ball should be seen
+by the other camera (near the feet only the bottom camera sees it), or a frame came without the
+ball, the head is pointed at where the ball is believed to be instead.
+"""
+
+from __future__ import annotations
+
+import math
+
+from robotstadium import nao
+from robotstadium.behavior.field_player_config import FieldPlayerConfig
+from robotstadium.behavior.geometry import Point
+from robotstadium.behavior.situation import FieldPlayerMemory, Situation
+from robotstadium.representations import HeadRequest
+
+#: camera height above the ground when standing with bent knees; a pointing aid only, the ball's
+#: position itself comes from perception's exact camera geometry
+CAMERA_HEIGHT_M = {"CameraTop": 0.50, "CameraBottom": 0.46}
+
+
+def sweep(pitch_rad: float, camera: str = "CameraTop") -> HeadRequest:
+    return HeadRequest(kind="sweep", pitch_rad=pitch_rad, camera=camera)
+
+
+def look_at(point: Point, camera: str) -> HeadRequest:
+    """Point `camera` at a ground point given in the robot frame."""
+    x, y = point
+    distance = max(math.hypot(x, y), 0.05)
+    yaw = math.atan2(y, x)
+    pitch = math.atan2(CAMERA_HEIGHT_M[camera], distance) - nao.CAMERA_TILT_RAD[camera]
+    return HeadRequest(kind="fixed", yaw_rad=yaw, pitch_rad=pitch, camera=camera)
+
+
+def ball_camera_for(distance_m: float, config: FieldPlayerConfig) -> str:
+    return "CameraBottom" if distance_m < config.bottom_camera_below_m else "CameraTop"
+
+
+def follow_ball(s: Situation, m: FieldPlayerMemory, c: FieldPlayerConfig) -> HeadRequest:
+    """Keep the ball in view; between camera frames repeat the last head request unchanged."""
+    if not s.frame_arrived:
+        return m.last_head
+    if s.ball_rel is None:
+        request = HeadRequest(kind="keep", camera=m.last_head.camera)
+    else:
+        wanted = ball_camera_for(math.hypot(*s.ball_rel), c)
+        p = s.ball_percept
+        if p is not None and s.ball_camera == wanted:
+            # Pixel centres at integer indices: the image centre is ((w - 1) / 2, (h - 1) / 2).
+            half_w, half_h = c.image_width_px / 2.0, c.image_height_px / 2.0
+            request = HeadRequest(kind="track", target_image_x=(p.image_x_px - (half_w - 0.5)) / half_w,
+                                  target_image_y=(p.image_y_px - (half_h - 0.5)) / half_h, camera=wanted,
+                                  target_image_time_s=s.frame_time_s)
+        else:
+            request = look_at(s.ball_rel, wanted)
+    m.last_head = request
+    return request

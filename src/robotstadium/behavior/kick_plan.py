@@ -1,0 +1,64 @@
+"""The kick: which style and foot, where the ball must sit, and the stance that puts it there.
+
+The kick direction is from the ball to the goal centre (geometry.kick_direction_rad). A forward
+kick faces that direction with the ball in front of the kicking foot; when the goal lies about
+90 deg to the side as the robot arrives at the ball, the side kick with the inside of the foot
+saves the turn (paper V.A.4).
+"""
+
+from __future__ import annotations
+
+import math
+
+from robotstadium.behavior.field_player_config import FieldPlayerConfig
+from robotstadium.behavior.geometry import Point, kick_direction_rad, kick_stance, wrap_rad
+from robotstadium.behavior.situation import FieldPlayerMemory, Situation
+from robotstadium.field import FieldConfig
+from robotstadium.representations import RobotPose
+
+
+def choose_style(s: Situation, c: FieldPlayerConfig, field: FieldConfig) -> tuple[str, float]:
+    """("forward", 0) or ("side", +1 when the kick goes to the robot's left, -1 to its right)."""
+    if not c.side_kick_enabled or s.pose is None or s.ball_field is None:
+        return "forward", 0.0
+    relative = wrap_rad(kick_direction_rad(s.ball_field, field, s.attack_colour) - s.pose.theta_rad)
+    if abs(abs(relative) - math.pi / 2) < c.side_kick_window_rad:
+        return "side", 1.0 if relative > 0 else -1.0
+    return "forward", 0.0
+
+
+def choose_foot(style: str, side_sign: float, ball_rel: Point | None) -> str:
+    """Forward: the ball left of the robot's centre line is kicked with the left foot. Side: the
+    inside of the right foot pushes the ball to the left, and the other way round."""
+    if style == "side":
+        return "right" if side_sign > 0 else "left"
+    return "left" if ball_rel is not None and ball_rel[1] > 0 else "right"
+
+
+def ball_target(m: FieldPlayerMemory, c: FieldPlayerConfig) -> Point:
+    """Where the ball must be, robot frame, for the planned kick."""
+    if m.kick_style == "side":
+        return (c.side_kick_ball_ahead_m, m.kick_side_sign * c.side_kick_ball_y_m)
+    sign = 1.0 if m.kick_foot == "left" else -1.0
+    return (c.kick_ball_ahead_m, sign * c.kick_foot_offset_y_m)
+
+
+def heading_offset_rad(m: FieldPlayerMemory) -> float:
+    """Robot heading minus kick direction at the stance."""
+    return -m.kick_side_sign * math.pi / 2 if m.kick_style == "side" else 0.0
+
+
+def stance(s: Situation, m: FieldPlayerMemory, c: FieldPlayerConfig, field: FieldConfig) -> RobotPose | None:
+    """The field pose to stand at for the planned kick, None without a pose or a ball."""
+    if s.pose is None or s.ball_field is None:
+        return None
+    direction = kick_direction_rad(s.ball_field, field, s.attack_colour)
+    return kick_stance(s.ball_field, direction, ball_target(m, c), heading_offset_rad(m))
+
+
+def heading_error_rad(s: Situation, m: FieldPlayerMemory, c: FieldPlayerConfig, field: FieldConfig) -> float:
+    """How far the robot must still turn (CCW +) to face the stance heading; 0 without a pose."""
+    target = stance(s, m, c, field)
+    if target is None or s.pose is None:
+        return 0.0
+    return wrap_rad(target.theta_rad - s.pose.theta_rad)

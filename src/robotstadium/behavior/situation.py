@@ -1,0 +1,156 @@
+"""The field player's working memory and its view of the moment (`Situation`), rebuilt each tick.
+
+`observe` is the only place where percepts enter the behavior: it remembers posts and ball
+sightings, then derives the robot-relative and field positions that the guards and actions use,
+from the robot's own estimates only (percepts, world model, odometry).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+from robotstadium.behavior.geometry import Point, carry_point, carry_pose, field_to_robot, robot_to_field
+from robotstadium.behavior.inputs import BehaviorInputs, RememberedPost
+from robotstadium.behavior.field_player_config import FieldPlayerConfig
+from robotstadium.representations import (BallPercept, GoalPostPercept, HeadRequest, MotionStatus, Odometry,
+                                          RobotPose)
+
+
+@dataclass
+class FieldPlayerMemory:
+    """What the behavior carries from tick to tick: the one mutable object, owned by the behavior."""
+
+    posts: dict[str, RememberedPost] = field(default_factory=dict)
+    located: RobotPose | None = None  # E2's fix ...
+    located_odometry: Odometry = field(default_factory=Odometry)  # ... and the odometry of then
+    located_source: str = "none"  # "triangulation" | "world_model" | "none"
+    heading_correction_rad: float = 0.0  # E6: from the first post's sighting
+    ball_seen_s: float = -math.inf
+    ball_seen_rel: Point | None = None
+    ball_seen_odometry: Odometry = field(default_factory=Odometry)
+    last_head: HeadRequest = field(default_factory=HeadRequest)
+    request_id: int = 0
+    phase: str = ""
+    phase_started_s: float = 0.0
+    attempts: int = 0  # consecutive T1 or T4 in the current search
+    sweep_target: int = 0  # the pass is over when the motion's sweep_index reaches this
+    pass_started_s: float = 0.0
+    turn_rad: float = 0.0  # the search turn in progress
+    kick_style: str = "forward"
+    kick_foot: str = "right"
+    kick_side_sign: float = 0.0  # side kick: +1 the kick goes to the robot's left, -1 right
+    positioned_since_s: float | None = None
+    plan_ball: Point | None = None  # the ball position the current approach is built on
+    replans: int = 0
+
+    def new_request(self) -> int:
+        self.request_id += 1
+        return self.request_id
+
+    def start_phase(self, phase: str, time_s: float) -> None:
+        self.phase, self.phase_started_s = phase, time_s
+        self.new_request()
+
+
+@dataclass(frozen=True)
+class Situation:
+    time_s: float
+    state: str
+    time_in_state_s: float
+    phase_time_s: float
+    motion: MotionStatus
+    attack_colour: str
+    pose: RobotPose | None  # best own pose (heading corrected), None before any localisation
+    ball_rel: Point | None  # robot frame
+    ball_field: Point | None
+    ball_age_s: float  # since the ball was last seen, inf if never
+    ball_percept: BallPercept | None  # seen in this tick's frame
+    ball_camera: str | None
+    frame_arrived: bool
+    frame_time_s: float | None  # when this tick's image was taken
+    posts_seen: tuple[GoalPostPercept, ...]  # of the attacked goal, in this tick's frame
+
+    @property
+    def fallen(self) -> bool:
+        return self.motion.fallen in ("fallen_front", "fallen_back")
+
+    def motion_finished(self, request_id: int) -> bool:
+        return self.motion.request_id == request_id and self.motion.done
+
+
+def _remember_posts(inputs: BehaviorInputs, memory: FieldPlayerMemory, config: FieldPlayerConfig) -> None:
+    now = inputs.time_s
+    for side in [s for s, p in memory.posts.items() if now - p.time_s > config.post_memory_s]:
+        del memory.posts[side]
+    if inputs.percepts is None:
+        return
+    odometry = inputs.motion.odometry
+    posts = [p for p in inputs.percepts.posts if p.colour == inputs.attack_colour]
+    unknown = sorted((p for p in posts if p.side == "unknown"), key=lambda p: p.bearing_rad)
+    labelled: list[tuple[str, GoalPostPercept]] = [(p.side, p) for p in posts if p.side != "unknown"]
+    if len(unknown) == 2 and unknown[1].bearing_rad - unknown[0].bearing_rad > config.min_post_separation_rad:
+        # Two posts of one goal in one image: the one more to the left (larger bearing) is left.
+        labelled += [("right", unknown[0]), ("left", unknown[1])]
+    elif len(unknown) == 1 and len(memory.posts) == 1:
+        known_side, known = next(iter(memory.posts.items()))
+        known_now = known.bearing_rad + known.odometry.theta_rad - odometry.theta_rad
+        gap = unknown[0].bearing_rad - known_now
+        if abs(gap) > config.min_post_separation_rad:
+            side = "left" if gap > 0 else "right"
+            if side != known_side:
+                labelled.append((side, unknown[0]))
+    for side, p in labelled:
+        memory.posts[side] = RememberedPost(side, p.colour, p.bearing_rad, p.distance_m, p.head_yaw_rad,
+                                            p.head_pitch_rad, odometry, now)
+
+
+def _own_pose(inputs: BehaviorInputs, memory: FieldPlayerMemory) -> RobotPose | None:
+    if inputs.pose.valid:
+        pose = inputs.pose
+    elif memory.located is not None:
+        pose = carry_pose(memory.located, memory.located_odometry, inputs.motion.odometry)
+    else:
+        return None
+    if memory.heading_correction_rad:
+        pose = RobotPose(pose.x_m, pose.y_m, pose.theta_rad + memory.heading_correction_rad,
+                         pose.std_xy_m, pose.std_theta_rad, pose.valid)
+    return pose
+
+
+def observe(inputs: BehaviorInputs, memory: FieldPlayerMemory, state: str, entered_at_s: float,
+            config: FieldPlayerConfig) -> Situation:
+    _remember_posts(inputs, memory, config)
+    odometry = inputs.motion.odometry
+    percept = inputs.percepts.ball if inputs.percepts is not None else None
+    if percept is not None:
+        memory.ball_seen_s = inputs.time_s
+        memory.ball_seen_rel = (percept.x_m, percept.y_m)
+        memory.ball_seen_odometry = odometry
+    pose = _own_pose(inputs, memory)
+    estimate = inputs.ball
+    if percept is not None:
+        ball_rel: Point | None = (percept.x_m, percept.y_m)
+    elif estimate.valid and inputs.pose.valid:
+        ball_rel = field_to_robot(inputs.pose, estimate.x_m, estimate.y_m)
+    elif memory.ball_seen_rel is not None:
+        ball_rel = carry_point(memory.ball_seen_rel, memory.ball_seen_odometry, odometry)
+    else:
+        ball_rel = None
+    if estimate.valid:
+        ball_field: Point | None = (estimate.x_m, estimate.y_m)
+    elif pose is not None and ball_rel is not None:
+        ball_field = robot_to_field(pose, *ball_rel)
+    else:
+        ball_field = None
+    last_seen = max(memory.ball_seen_s, estimate.last_seen_s if estimate.valid else -math.inf)
+    posts = tuple(p for p in inputs.percepts.posts if p.colour == inputs.attack_colour) if inputs.percepts else ()
+    return Situation(
+        time_s=inputs.time_s, state=state, time_in_state_s=inputs.time_s - entered_at_s,
+        phase_time_s=inputs.time_s - memory.phase_started_s, motion=inputs.motion,
+        attack_colour=inputs.attack_colour, pose=pose, ball_rel=ball_rel, ball_field=ball_field,
+        ball_age_s=inputs.time_s - last_seen, ball_percept=percept,
+        ball_camera=inputs.percepts.camera if percept is not None else None,
+        frame_arrived=inputs.percepts is not None,
+        frame_time_s=inputs.percepts.time_s if inputs.percepts is not None else None, posts_seen=posts,
+    )

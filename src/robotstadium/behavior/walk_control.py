@@ -1,0 +1,51 @@
+"""Walk velocities that bring the robot to a target point and heading (robot frame).
+
+Far from the target the robot turns to face it and walks forwards, which is the Nao's fast and
+stable gait; near it the robot walks omnidirectionally and turns to the final heading, which is
+how the paper's position adjustment combines small lateral steps with a turn (V.A.2).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+from robotstadium.behavior.geometry import Point, wrap_rad
+
+
+@dataclass(frozen=True)
+class WalkControlConfig:
+    max_vx_mps: float = 0.20  # SPEC 4a: 0.11-0.26 m/s walked without falls
+    max_back_vx_mps: float = 0.06
+    max_vy_mps: float = 0.07
+    max_vtheta_radps: float = 0.6
+    position_gain_per_s: float = 1.2  # velocity per metre of error, near the target
+    turn_gain_per_s: float = 1.5  # rad/s per rad of heading error
+    face_target_beyond_m: float = 0.5  # farther than this: face the target and walk forwards
+    walk_heading_gate_rad: float = math.radians(35.0)  # forward speed fades to 0 at this error
+    slow_down_within_m: float = 0.4  # forward speed ramps down inside this distance
+
+
+def _clip(value: float, low: float, high: float) -> float:
+    return min(max(value, low), high)
+
+
+def walk_velocities(target: Point, final_heading_rad: float | None, config: WalkControlConfig) -> tuple[float, float, float]:
+    """(vx, vy, vtheta) toward `target`; final_heading_rad is relative to the robot's heading now."""
+    tx, ty = target
+    distance = math.hypot(tx, ty)
+    bearing = math.atan2(ty, tx) if distance > 1e-6 else 0.0
+    turn_max = config.max_vtheta_radps
+    if distance > config.face_target_beyond_m or final_heading_rad is None:
+        # Cruise: heading error is the bearing of the target; forward speed only when facing it.
+        vtheta = _clip(config.turn_gain_per_s * bearing, -turn_max, turn_max)
+        facing = max(0.0, 1.0 - abs(bearing) / config.walk_heading_gate_rad)
+        ramp = min(1.0, distance / config.slow_down_within_m)
+        vx = config.max_vx_mps * facing * ramp
+        vy = _clip(config.position_gain_per_s * ty, -config.max_vy_mps, config.max_vy_mps) * facing
+        return vx, vy, vtheta
+    # Fine positioning: every axis at once, proportional and clipped.
+    vx = _clip(config.position_gain_per_s * tx, -config.max_back_vx_mps, config.max_vx_mps)
+    vy = _clip(config.position_gain_per_s * ty, -config.max_vy_mps, config.max_vy_mps)
+    vtheta = _clip(config.turn_gain_per_s * wrap_rad(final_heading_rad), -turn_max, turn_max)
+    return vx, vy, vtheta
