@@ -1,0 +1,135 @@
+"""Footstep planning: ground poses, step sizes, and the rules that keep the feet apart.
+
+A step is described by the motion of the *step centre*, the point half a stance width from the
+support foot towards the swing foot: the centre moves by (sx, sy, s_theta) in its own frame and
+the swing foot lands half a stance width from the new centre, parallel to it. In forward walking
+the swing foot thus moves 2*sx and lands sx ahead of the support foot; turning rotates the feet
+about the point between them.
+
+Sideways steps and turns open with the foot on their side (the left foot for +y or +theta) and
+the other foot only closes up to a parallel stance, so the feet never cross or toe in.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+
+@dataclass(frozen=True)
+class Pose2D:
+    x_m: float = 0.0
+    y_m: float = 0.0
+    theta_rad: float = 0.0
+
+    def compose(self, other: "Pose2D") -> "Pose2D":
+        """self (+) other: `other` expressed in this pose's frame."""
+        c, s = math.cos(self.theta_rad), math.sin(self.theta_rad)
+        return Pose2D(self.x_m + c * other.x_m - s * other.y_m,
+                      self.y_m + s * other.x_m + c * other.y_m,
+                      self.theta_rad + other.theta_rad)
+
+    def inverse(self) -> "Pose2D":
+        c, s = math.cos(self.theta_rad), math.sin(self.theta_rad)
+        return Pose2D(-c * self.x_m - s * self.y_m, s * self.x_m - c * self.y_m, -self.theta_rad)
+
+    def relative_to(self, base: "Pose2D") -> "Pose2D":
+        """This pose seen from `base` (base^-1 (+) self)."""
+        return base.inverse().compose(self)
+
+    def offset(self, x_m: float, y_m: float) -> np.ndarray:
+        """A point given in this pose's frame, in the parent frame, as an (x, y) array."""
+        p = self.compose(Pose2D(x_m, y_m))
+        return np.array([p.x_m, p.y_m])
+
+    @property
+    def xy(self) -> np.ndarray:
+        return np.array([self.x_m, self.y_m])
+
+
+def wrap_angle(angle_rad: float) -> float:
+    return (angle_rad + math.pi) % (2 * math.pi) - math.pi
+
+
+def interpolate_pose(a: Pose2D, b: Pose2D, fraction: float) -> Pose2D:
+    return Pose2D(a.x_m + (b.x_m - a.x_m) * fraction, a.y_m + (b.y_m - a.y_m) * fraction,
+                  a.theta_rad + wrap_angle(b.theta_rad - a.theta_rad) * fraction)
+
+
+@dataclass(frozen=True)
+class StepLimits:
+    forward_m: float = 0.10  # per step, the centre's advance (speed = forward_m / step time)
+    backward_m: float = 0.05
+    side_m: float = 0.05  # an opening sideways step
+    turn_rad: float = math.radians(20.0)  # an opening turn step; the closing step adds nothing
+    stance_width_m: float = 0.10  # between the ankles (the hips are 0.10 m apart)
+
+
+@dataclass(frozen=True)
+class StepSize:
+    sx_m: float = 0.0
+    sy_m: float = 0.0
+    stheta_rad: float = 0.0
+
+    @property
+    def is_zero(self) -> bool:
+        return abs(self.sx_m) < 1e-6 and abs(self.sy_m) < 1e-6 and abs(self.stheta_rad) < 1e-6
+
+
+@dataclass(frozen=True)
+class Footstep:
+    """One step: the swing foot moves from `swing_from` to `swing_to` while `support` stands."""
+
+    swing_side: str  # "left" | "right"
+    support: Pose2D
+    swing_from: Pose2D
+    swing_to: Pose2D
+    size: StepSize
+    start_s: float  # walk time at which the step's double support begins
+
+    @property
+    def support_side(self) -> str:
+        return "right" if self.swing_side == "left" else "left"
+
+
+def other_side(side: str) -> str:
+    return "right" if side == "left" else "left"
+
+
+def step_centre(support: Pose2D, swing_side: str, limits: StepLimits) -> Pose2D:
+    sign = 1.0 if swing_side == "left" else -1.0
+    return support.compose(Pose2D(0.0, sign * limits.stance_width_m / 2))
+
+
+def landing(support: Pose2D, swing_side: str, size: StepSize, limits: StepLimits) -> Pose2D:
+    """Where the swing foot lands for a step size (the size is assumed already limited)."""
+    sign = 1.0 if swing_side == "left" else -1.0
+    centre = step_centre(support, swing_side, limits).compose(Pose2D(size.sx_m, size.sy_m, size.stheta_rad))
+    return centre.compose(Pose2D(0.0, sign * limits.stance_width_m / 2))
+
+
+def limit_step(wanted: StepSize, swing_side: str, limits: StepLimits) -> tuple[StepSize, bool]:
+    """The feasible step closest to `wanted` for this swing foot; True when it had to be cut.
+
+    Sideways and turning parts only open with the foot on their side. The three parts share one
+    budget (|sx|/max + |sy|/max + |s_theta|/max <= 1) so that a combined step is never a maximal
+    step in every direction at once.
+    """
+    sign = 1.0 if swing_side == "left" else -1.0
+    sy = wanted.sy_m if wanted.sy_m * sign > 0 else 0.0
+    st = wanted.stheta_rad if wanted.stheta_rad * sign > 0 else 0.0
+    sx_max = limits.forward_m if wanted.sx_m >= 0 else limits.backward_m
+    budget = abs(wanted.sx_m) / sx_max + abs(sy) / limits.side_m + abs(st) / limits.turn_rad
+    scale = 1.0 if budget <= 1.0 else 1.0 / budget
+    return StepSize(wanted.sx_m * scale, sy * scale, st * scale), scale < 1.0 - 1e-9
+
+
+def first_swing_side(wanted: StepSize) -> str:
+    """Open with the foot on the side of a sideways or turning request."""
+    if abs(wanted.sy_m) > 1e-6:
+        return "left" if wanted.sy_m > 0 else "right"
+    if abs(wanted.stheta_rad) > 1e-6:
+        return "left" if wanted.stheta_rad > 0 else "right"
+    return "left"

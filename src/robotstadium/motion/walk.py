@@ -1,0 +1,259 @@
+"""The walk: footsteps -> ZMP reference -> preview-controlled centre of mass -> leg IK, each tick.
+
+Everything is planned in the *walk frame*, fixed on the ground where the walk started (origin
+between the feet). Footsteps are re-planned at every step boundary from the request: velocities
+(`walk`) or a relative target (`walk_to`, `turn`). The target and the heading are compared with the
+robot's own odometry (gyro heading), never with ground truth: that closes the loop on the drift
+that an open-loop walk accumulates (SPEC 4a: 37-98 deg over 2 m).
+
+Each tick the whole-body centre of mass of the nominal model is put where the preview controller
+wants it by moving the torso (two fixed-point iterations, warm-started from the previous tick).
+The torso's yaw is the mean of the feet's yaws, which is what the shared HipYawPitch can give.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field, replace
+
+import numpy as np
+
+from robotstadium import kinematics
+from robotstadium.motion import footsteps as fs
+from robotstadium.motion.footsteps import Pose2D, StepLimits, StepSize
+from robotstadium.motion.leg_fk import LegKinematics
+from robotstadium.motion.leg_ik import solve_legs
+from robotstadium.motion.poses import STAND_POSE_RAD
+from robotstadium.motion.preview_control import PreviewConfig, PreviewController
+from robotstadium.motion.walk_balance import BalanceConfig, BalanceFeedback
+from robotstadium.motion.walk_timeline import Timeline, TimedStep, TimelineConfig, zmp_point
+from robotstadium.representations import SensorFrame
+
+
+@dataclass(frozen=True)
+class WalkConfig:
+    dt_s: float = 0.01
+    step_duration_s: float = 0.40
+    double_support_ratio: float = 0.30  # SPEC 4a: 30 % walked, 15 % fell
+    start_hold_s: float = 0.20  # the ZMP waits between the feet while the torso lowers
+    start_shift_s: float = 0.35  # the first double support: the CoM moves onto the first support
+    torso_height_m: float = 0.305  # below the stand's 0.326 m so that long steps stay reachable
+    torso_pitch_rad: float = math.radians(3.0)
+    settle_s: float = 0.40  # after the terminal shift, before the walk reports done
+    heading_gain: float = 0.7  # fraction of the heading error an opening step corrects
+    arrive_tolerance_m: float = 0.01
+    arrive_tolerance_rad: float = math.radians(1.0)
+    planned_steps: int = 6  # covers the 1.6 s preview at 0.4 s per step
+    limits: StepLimits = field(default_factory=StepLimits)
+    timeline: TimelineConfig = field(default_factory=TimelineConfig)
+    preview: PreviewConfig = field(default_factory=PreviewConfig)
+    balance: BalanceConfig = field(default_factory=BalanceConfig)
+
+    @property
+    def max_speed_mps(self) -> float:
+        return self.limits.forward_m / self.step_duration_s
+
+
+@dataclass(frozen=True)
+class WalkOutput:
+    joint_targets_rad: np.ndarray
+    swing_side: str | None
+    steps_taken: int
+    done: bool
+    clamped_joints: tuple[str, ...] = ()
+
+
+def _foot_matrix(pose: Pose2D, lift_m: float) -> np.ndarray:
+    return kinematics.transform(kinematics.rotation_about((0, 0, 1), pose.theta_rad), (pose.x_m, pose.y_m, lift_m))
+
+
+def _ground_pose(matrix: np.ndarray) -> Pose2D:
+    return Pose2D(float(matrix[0, 3]), float(matrix[1, 3]), math.atan2(matrix[1, 0], matrix[0, 0]))
+
+
+class WalkGenerator:
+    """start() from the measured pose, then set_velocity / set_target / stop, and step() each tick."""
+
+    def __init__(self, config: WalkConfig = WalkConfig()) -> None:
+        self.config = config
+        self.active = False
+        self.steps_taken = 0
+        self.balance = BalanceFeedback(config.balance)
+        self.kin = LegKinematics()
+        self._ref: tuple[Timeline, int, np.ndarray] | None = None  # the ZMP reference, per timeline
+
+    # --- requests ---------------------------------------------------------------------------------
+    def start(self, measured_q: np.ndarray, odometry: Pose2D, base_pose_rad: np.ndarray = STAND_POSE_RAD) -> None:
+        """Anchor the walk frame between the measured feet; the CoM starts where it is."""
+        cfg = self.config
+        soles, com_t = self.kin.soles_and_com(measured_q)
+        left_t, right_t = _ground_pose(soles["left"]), _ground_pose(soles["right"])
+        mid = fs.interpolate_pose(left_t, right_t, 0.5)  # the walk frame, seen from the torso
+        self.left, self.right = left_t.relative_to(mid), right_t.relative_to(mid)
+        torso = Pose2D().relative_to(mid)
+        com_xy = torso.offset(com_t[0], com_t[1])
+        com_height = -0.5 * (soles["left"][2, 3] + soles["right"][2, 3]) + com_t[2]
+        height_drop = -0.5 * (soles["left"][2, 3] + soles["right"][2, 3]) - cfg.torso_height_m
+        pc = replace(cfg.preview, dt_s=cfg.dt_s, com_height_m=com_height - height_drop)
+        self.preview = PreviewController(pc, com_xy)
+        self.base_pose = np.array(base_pose_rad, dtype=float)  # arms and head come from it
+        self.q = np.array(measured_q, dtype=float)
+        self.com_offset = com_t
+        self.start_height_m = -0.5 * (soles["left"][2, 3] + soles["right"][2, 3])
+        self.t_s = 0.0
+        self.tick = 0
+        self.steps_taken = 0
+        self.active = True
+        self.stop_requested = False
+        self.mode = "velocity"
+        self.velocity = StepSize()
+        self.target_odo: Pose2D | None = None
+        self.heading_goal_rad = odometry.theta_rad
+        self.world_from_walk = odometry.compose(torso.inverse())  # odometry frame <- walk frame
+        self.balance.reset()
+        self._measured_heading = odometry.theta_rad
+        self._torso_plan = torso
+        self._next_swing = "left"
+        self._prev_zmp = com_xy
+        self.timeline = self._plan(cfg.start_hold_s, first=True)
+
+    def set_velocity(self, vx_mps: float, vy_mps: float, vtheta_radps: float) -> None:
+        self.mode, self.stop_requested = "velocity", False
+        self.velocity = StepSize(vx_mps, vy_mps, vtheta_radps)
+        self._replan_current()
+
+    def set_target(self, target_in_odometry: Pose2D) -> None:
+        """Walk to a pose of the odometry frame (the engine turns relative targets into these)."""
+        self.mode, self.stop_requested = "target", False
+        self.target_odo = target_in_odometry
+        self._replan_current()
+
+    def stop(self) -> None:
+        self.stop_requested = True
+        self._replan_current()
+
+    def _replan_current(self) -> None:
+        """A new request changes the current step too, as long as its foot has not lifted."""
+        tl = self.timeline
+        if tl.steps and self.t_s < tl.steps[0].swing_start_s:
+            first = self.steps_taken == 0
+            swing = None if first else tl.steps[0].step.swing_side
+            self.timeline = self._plan(tl.steps[0].step.start_s, swing, first=first)
+
+    # --- planning -------------------------------------------------------------------------------
+    def _wanted(self, index: int, swing_side: str, support: Pose2D, walk_target: Pose2D | None) -> StepSize:
+        cfg, t = self.config, self.config.step_duration_s
+        if self.stop_requested:
+            return StepSize()
+        if self.mode == "target" and walk_target is not None:
+            rem = walk_target.relative_to(fs.step_centre(support, swing_side, cfg.limits))
+            if abs(rem.x_m) < cfg.arrive_tolerance_m and abs(rem.y_m) < cfg.arrive_tolerance_m:
+                rem = Pose2D(0.0, 0.0, rem.theta_rad)
+            theta = fs.wrap_angle(rem.theta_rad)
+            if abs(theta) < cfg.arrive_tolerance_rad:
+                theta = 0.0
+            return StepSize(rem.x_m, rem.y_m, theta)
+        v = self.velocity
+        correction = self.heading_error_rad * cfg.heading_gain if index == 0 else 0.0
+        return StepSize(v.sx_m * t, 2.0 * v.sy_m * t, 2.0 * v.stheta_rad * t + correction)
+
+    def _plan(self, start_s: float, first_swing: str | None = None, first: bool = False) -> Timeline:
+        cfg = self.config
+        ds = cfg.step_duration_s * cfg.double_support_ratio
+        ss = cfg.step_duration_s - ds
+        walk_target = None
+        if self.mode == "target" and self.target_odo is not None:
+            walk_target = self.target_odo.relative_to(self.world_from_walk)
+        feet = {"left": self.left, "right": self.right}
+        swing = first_swing or self._next_swing
+        if first:
+            swing = fs.first_swing_side(self._wanted(0, "left", feet["right"], walk_target))
+        steps: list[TimedStep] = []
+        t, terminal = start_s, False
+        for i in range(cfg.planned_steps):
+            support = feet[fs.other_side(swing)]
+            size, _ = fs.limit_step(self._wanted(i, swing, support, walk_target), swing, cfg.limits)
+            land = fs.landing(support, swing, size, cfg.limits)
+            if size.is_zero and self._goal_reached(swing, support, walk_target):
+                parallel = land.relative_to(feet[swing])
+                if max(abs(parallel.x_m), abs(parallel.y_m)) < 1e-3 and abs(parallel.theta_rad) < 0.01:
+                    terminal = True  # already standing square: no closing step needed
+                    break
+                terminal = True
+            step_ds = cfg.start_shift_s if (first and i == 0) else ds
+            steps.append(TimedStep(fs.Footstep(swing, support, feet[swing], land, size, t), step_ds, ss))
+            feet = {**feet, swing: land}
+            t += step_ds + ss
+            swing = fs.other_side(swing)
+            if terminal:
+                break
+        final = 0.5 * (feet["left"].xy + feet["right"].xy)
+        return Timeline(start_s, tuple(steps), self._prev_zmp, terminal, final, cfg.timeline)
+
+    def _goal_reached(self, swing: str, support: Pose2D, walk_target: Pose2D | None) -> bool:
+        if self.stop_requested or self.mode == "velocity":
+            return self.stop_requested
+        rem = self._wanted(0, swing, support, walk_target)
+        return rem.is_zero
+
+    def _reference(self, tl: Timeline, count: int) -> np.ndarray:
+        """The next `count` ticks of ZMP reference, computed once per timeline and sliced."""
+        if self._ref is None or self._ref[0] is not tl or self.tick - self._ref[1] + count > len(self._ref[2]):
+            horizon = count + int(round((tl.end_s - self.t_s) / self.config.dt_s)) + 50
+            self._ref = (tl, self.tick, tl.zmp_reference(self.t_s, self.config.dt_s, max(horizon, count)))
+        start = self.tick - self._ref[1]
+        return self._ref[2][start : start + count]
+
+    @property
+    def heading_error_rad(self) -> float:
+        return fs.wrap_angle(self.heading_goal_rad - self._measured_heading)
+
+    # --- the tick -------------------------------------------------------------------------------
+    def step(self, frame: SensorFrame, odometry: Pose2D) -> WalkOutput:
+        cfg = self.config
+        self._measured_heading = odometry.theta_rad
+        if self.mode == "velocity" and not self.stop_requested:
+            self.heading_goal_rad += self.velocity.stheta_rad * cfg.dt_s
+        tl = self.timeline
+        if tl.steps and self.t_s >= tl.steps[0].end_s:
+            done_step = tl.steps[0].step
+            if done_step.swing_side == "left":
+                self.left = done_step.swing_to
+            else:
+                self.right = done_step.swing_to
+            self.steps_taken += 1
+            self._prev_zmp = zmp_point(done_step.support, done_step.support_side, cfg.timeline)
+            # Re-anchor the odometry link on the planned torso, then plan from the new support.
+            self.world_from_walk = odometry.compose(self._torso_plan.inverse())
+            self._next_swing = done_step.support_side
+            if not (tl.terminal and len(tl.steps) == 1):
+                self.timeline = self._plan(self.t_s)
+            else:
+                self.timeline = replace(tl, steps=(), start_s=self.t_s, initial_zmp_m=self._prev_zmp)
+        elif not tl.steps and not tl.terminal:
+            self.timeline = self._plan(self.t_s)
+        tl = self.timeline
+        n = cfg.preview.preview_ticks + 1
+        com_xy = self.preview.step(self._reference(tl, n))
+        left, right, lift_l, lift_r, swinging = tl.feet_at(self.t_s, self.left, self.right)
+        ramp = min(1.0, self.t_s / max(cfg.start_hold_s + cfg.start_shift_s, 1e-6))
+        height = self.start_height_m + (cfg.torso_height_m - self.start_height_m) * ramp
+        yaw = left.theta_rad + 0.5 * fs.wrap_angle(right.theta_rad - left.theta_rad)
+        adjust = self.balance.update(frame, swinging)
+        rot = kinematics.rotation_about((0, 0, 1), yaw) @ kinematics.rotation_about((0, 1, 0), cfg.torso_pitch_rad)
+        foot_l, foot_r = _foot_matrix(left, lift_l), _foot_matrix(right, lift_r)
+        for _ in range(2):
+            com_w = rot @ self.com_offset
+            torso = kinematics.transform(rot, (com_xy[0] - com_w[0], com_xy[1] - com_w[1], height))
+            inv = np.linalg.inv(torso)
+            sol = solve_legs(self.base_pose, inv @ foot_l, inv @ foot_r)
+            self.com_offset = self.kin.centre_of_mass(sol.joint_angles_rad)
+        self._torso_plan = Pose2D(float(torso[0, 3]), float(torso[1, 3]), yaw)
+        q = self.balance.apply(sol.joint_angles_rad, adjust, swinging)
+        self.q = q
+        self.t_s += cfg.dt_s
+        self.tick += 1
+        done = tl.terminal and not tl.steps and self.t_s >= tl.end_s + cfg.settle_s
+        if done:
+            self.active = False
+        return WalkOutput(q, swinging, self.steps_taken, done, sol.clamped_joints)

@@ -1,0 +1,124 @@
+"""The walk's timeline: from a list of footsteps to the ZMP reference and the swing-foot path.
+
+Each step begins with a double support during which the ZMP travels from the old support foot to
+the new one (SPEC 4a: 30 % of the step walked, 15 % fell), then the other foot swings. Before the
+first step the ZMP waits between the feet; after a terminal step it returns there and stays.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from robotstadium.motion.footsteps import Footstep, Pose2D, interpolate_pose
+
+
+@dataclass(frozen=True)
+class TimelineConfig:
+    zmp_offset_x_m: float = 0.015  # ZMP ahead of the ankle: the sole centre is 20 mm ahead
+    zmp_inward_m: float = 0.005  # towards the other foot: less sway, margin on the outer edge
+    step_height_m: float = 0.022
+    final_shift_s: float = 0.30  # terminal double support back to the middle of the feet
+
+
+def min_jerk(fraction: float) -> float:
+    """0..1 with zero velocity and acceleration at both ends."""
+    s = min(1.0, max(0.0, fraction))
+    return s * s * s * (10.0 - 15.0 * s + 6.0 * s * s)
+
+
+def zmp_point(foot: Pose2D, side: str, config: TimelineConfig) -> np.ndarray:
+    inward = -config.zmp_inward_m if side == "left" else config.zmp_inward_m
+    return foot.offset(config.zmp_offset_x_m, inward)
+
+
+@dataclass(frozen=True)
+class TimedStep:
+    step: Footstep
+    double_support_s: float
+    single_support_s: float
+
+    @property
+    def swing_start_s(self) -> float:
+        return self.step.start_s + self.double_support_s
+
+    @property
+    def end_s(self) -> float:
+        return self.step.start_s + self.double_support_s + self.single_support_s
+
+
+@dataclass(frozen=True)
+class Timeline:
+    """Steps in time order; `initial_zmp` is where the ZMP sits before the first of them."""
+
+    start_s: float
+    steps: tuple[TimedStep, ...]
+    initial_zmp_m: np.ndarray
+    terminal: bool  # the stance is closed after the last step and the walk ends
+    final_zmp_m: np.ndarray  # between the feet of the closed stance (used when terminal)
+    config: TimelineConfig
+
+    @property
+    def steps_end_s(self) -> float:
+        return self.steps[-1].end_s if self.steps else self.start_s
+
+    @property
+    def end_s(self) -> float:
+        """When the ZMP is back between the feet (terminal) or the last planned step ends."""
+        return self.steps_end_s + (self.config.final_shift_s if self.terminal else 0.0)
+
+    def zmp_reference(self, start_s: float, dt_s: float, count: int) -> np.ndarray:
+        """(count, 2) ZMP reference at start_s, start_s + dt_s, ..."""
+        out = np.empty((count, 2))
+        times = start_s + dt_s * np.arange(count)
+        prev = np.array(self.initial_zmp_m, dtype=float)
+        filled = np.zeros(count, dtype=bool)
+        cfg = self.config
+        for ts in self.steps:
+            sup = zmp_point(ts.step.support, ts.step.support_side, cfg)
+            t0, t1, t2 = ts.step.start_s, ts.swing_start_s, ts.end_s
+            before = (~filled) & (times < t0)
+            out[before] = prev
+            filled |= before
+            ds = (~filled) & (times < t1)
+            frac = ((times[ds] - t0) / max(ts.double_support_s, 1e-9))[:, None]
+            out[ds] = prev + (sup - prev) * frac
+            filled |= ds
+            ss = (~filled) & (times < t2)
+            out[ss] = sup
+            filled |= ss
+            prev = sup
+        rest = ~filled
+        if self.terminal:
+            frac = np.clip((times[rest] - self.steps_end_s) / cfg.final_shift_s, 0.0, 1.0)[:, None]
+            out[rest] = prev + (self.final_zmp_m - prev) * frac
+        else:
+            out[rest] = prev
+        return out
+
+    def step_at(self, t_s: float) -> TimedStep | None:
+        for ts in self.steps:
+            if ts.step.start_s <= t_s < ts.end_s:
+                return ts
+        return None
+
+    def feet_at(self, t_s: float, left: Pose2D, right: Pose2D) -> tuple[Pose2D, Pose2D, float, float, str | None]:
+        """(left, right, left lift, right lift, swinging side) at t_s; `left`/`right` are the
+        feet when no step is running."""
+        ts = self.step_at(t_s)
+        if ts is None:
+            return left, right, 0.0, 0.0, None
+        st = ts.step
+        if t_s < ts.swing_start_s:
+            swing, lift = st.swing_from, 0.0
+            swinging = None
+        else:
+            phase = (t_s - ts.swing_start_s) / ts.single_support_s
+            swing = interpolate_pose(st.swing_from, st.swing_to, min_jerk(phase))
+            lift = self.config.step_height_m * 0.5 * (1.0 - math.cos(2.0 * math.pi * min(1.0, phase)))
+            swinging = st.swing_side
+        if st.swing_side == "left":
+            return swing, st.support, lift, 0.0, swinging
+        return st.support, swing, 0.0, lift, swinging
