@@ -197,6 +197,9 @@ class HeadRequest:
     target_image_x: float = 0.0  # for "track": target offset from the image centre, -1..1 of half-width
     target_image_y: float = 0.0  # for "track": -1..1 of half-height, + down
     camera: str = "CameraTop"
+    #: for "track": when the image showing the target was taken (CameraImage.time_s); the neck
+    #: then corrects from the head angles of that moment, so a repeated stale offset cannot overshoot
+    target_image_time_s: float | None = None
 
 
 @dataclass(frozen=True)

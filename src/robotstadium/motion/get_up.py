@@ -1,0 +1,121 @@
+"""Standing up after a fall (SPEC section 6, paper section V.A.3), from keyframed data files.
+
+Lying on the back, the robot plays `get_up_back.json`. Lying face down it first plays
+`roll_over_front.json` when the configuration says so (the paper's robot could only stand up
+facing up), or `get_up_front.json` directly. After each motion the fall detector decides what
+comes next: upright means done; still lying means another attempt from whichever side now faces
+up, at most `max_attempts` motions in all, after which the get-up reports failure (the behavior
+may ask again).
+
+    get_up = GetUp()
+    get_up.start(frame, "fallen_back")        # from the fall detector's state
+    command = get_up.step(frame, fall_state)  # every tick until get_up.finished
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from functools import lru_cache
+
+import numpy as np
+
+from robotstadium import nao
+from robotstadium.motion.keyframes import KeyframeMotion, KeyframePlayer, load_motion
+from robotstadium.motion.poses import STAND_POSE_RAD
+from robotstadium.representations import ActuatorCommand, FallState, SensorFrame
+
+
+@dataclass(frozen=True)
+class GetUpConfig:
+    roll_over_when_front: bool = False  # True: the paper's way (roll onto the back, then stand up)
+    max_attempts: int = 4
+    settle_s: float = 0.3  # lie still this long before starting (the bounce after the impact)
+    upright_wait_s: float = 0.6  # after the motion, time for the detector to confirm "upright"
+
+
+@lru_cache(maxsize=None)
+def _motion(name: str) -> KeyframeMotion:
+    return load_motion(name)
+
+
+def motion_for(fall_state: FallState, config: GetUpConfig = GetUpConfig()) -> str:
+    """The data file to play for a robot lying as `fall_state` says."""
+    if fall_state == "fallen_back":
+        return "get_up_back"
+    if fall_state == "fallen_front":
+        return "roll_over_front" if config.roll_over_when_front else "get_up_front"
+    raise ValueError(f"no get-up motion for a robot that is {fall_state!r}")
+
+
+class GetUp:
+    """A get-up in progress: which motion plays, how many attempts, finished or not."""
+
+    def __init__(self, config: GetUpConfig = GetUpConfig()) -> None:
+        self.config = config
+        self.attempts = 0
+        self.motion_name = ""
+        self.finished = False
+        self.succeeded = False
+        self._player: KeyframePlayer | None = None
+        self._wait_until_s = 0.0
+        self._motion_over_s: float | None = None
+
+    def start(self, frame: SensorFrame, fall_state: FallState) -> None:
+        self.attempts = 0
+        self.finished = self.succeeded = False
+        self._player = None
+        self._motion_over_s = None
+        self._wait_until_s = frame.time_s + self.config.settle_s
+        self._side = fall_state
+
+    @property
+    def phase(self) -> str:
+        if self.finished:
+            return "done" if self.succeeded else "failed"
+        return self.motion_name or "settling"
+
+    def _begin(self, frame: SensorFrame, fall_state: FallState) -> None:
+        self.motion_name = motion_for(fall_state, self.config)
+        self._player = KeyframePlayer(_motion(self.motion_name), frame)
+        self._motion_over_s = None
+        self.attempts += 1
+
+    def step(self, frame: SensorFrame, fall_state: FallState) -> ActuatorCommand:
+        """The joint command for this tick, given the fall detector's state of this tick."""
+        if self.finished:
+            return ActuatorCommand(STAND_POSE_RAD.copy(), np.ones(nao.JOINT_COUNT))
+        if self._player is None:
+            if fall_state in ("fallen_front", "fallen_back"):
+                self._side = fall_state
+            if frame.time_s < self._wait_until_s:
+                return _limp_hold(frame)
+            self._begin(frame, self._side if self._side != "falling" else "fallen_back")
+        assert self._player is not None
+        if not self._player.done(frame.time_s):
+            return self._player.step(frame)
+        # The motion is over: confirm the result with the detector before deciding.
+        if self._motion_over_s is None:
+            self._motion_over_s = frame.time_s
+        if fall_state == "upright" and self.motion_name != "roll_over_front":
+            self.finished = self.succeeded = True
+        elif fall_state in ("fallen_front", "fallen_back") and (
+            self.motion_name == "roll_over_front" or frame.time_s - self._motion_over_s >= self.config.upright_wait_s
+        ):
+            if self.attempts >= self.config.max_attempts:
+                self.finished = True
+            else:
+                self._begin(frame, fall_state)
+                return self._player.step(frame)
+        elif frame.time_s - self._motion_over_s >= 3.0 * self.config.upright_wait_s:
+            # Neither clearly up nor clearly lying (e.g. sitting): try again from the back.
+            if self.attempts >= self.config.max_attempts:
+                self.finished = True
+            else:
+                self._begin(frame, "fallen_back")
+                return self._player.step(frame)
+        return self._player.step(frame)
+
+
+def _limp_hold(frame: SensorFrame) -> ActuatorCommand:
+    """Hold the current posture softly while lying still before the get-up."""
+    return ActuatorCommand(nao.clamp_to_limits(np.asarray(frame.joint_angles_rad)), np.full(nao.JOINT_COUNT, 0.3))
