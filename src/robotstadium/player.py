@@ -1,0 +1,110 @@
+"""The field player, one tick, top to bottom.
+
+    SensorFrame
+      -> perception     camera image -> Percepts (posts, beacons, ball)
+      -> localization   odometry + Percepts -> RobotPose (particle filter); ball -> BallEstimate
+      -> behavior       the automaton of Table I -> MotionRequest
+      -> motion         walk / kick / get-up / head -> joint targets and stiffness
+    ActuatorCommand
+
+The player acts on its own estimates only: nothing here imports the stadium.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Sequence
+
+import numpy as np
+
+from robotstadium.behavior.field_player import FieldPlayerBehavior
+from robotstadium.behavior.inputs import BehaviorInputs, RememberedPost
+from robotstadium.field import DEFAULT_FIELD, FieldConfig
+from robotstadium.localization.ball_filter import BallFilter
+from robotstadium.localization.self_locator import SelfLocator
+from robotstadium.localization.triangulation import LandmarkSighting, carry_sighting, triangulate
+from robotstadium.motion.engine import MotionEngine
+from robotstadium.perception.perceptor import Perceptor
+from robotstadium.representations import (
+    ActuatorCommand, BallEstimate, MotionRequest, MotionStatus, Odometry, Percepts, RobotPose, SensorFrame,
+)
+
+
+@dataclass(frozen=True)
+class PlayerConfig:
+    attack: str = "yellow"
+    camera: str = "CameraTop"
+
+
+@dataclass(frozen=True)
+class PlayerDebug:
+    """What the player knows and does this tick, for logs, videos and plots (never fed back)."""
+
+    state: str
+    motion: str
+    pose: RobotPose
+    ball: BallEstimate
+    percepts: Percepts | None
+    last_image: np.ndarray | None
+    transitions: tuple
+    transition_counts: dict
+
+
+def make_triangulator(field: FieldConfig):
+    """E2's triangulation: the remembered posts, carried to now by odometry, -> field pose."""
+
+    def triangulator(posts: Sequence[RememberedPost], colour: str, odometry_now: Odometry) -> RobotPose | None:
+        sightings = []
+        for post in posts:
+            x, y = field.goal_posts(colour)[post.side]
+            seen = LandmarkSighting(x, y, post.bearing_rad, post.distance_m)
+            sightings.append(carry_sighting(seen, post.odometry, odometry_now))
+        result = triangulate(sightings, field=field)
+        return None if result is None else result.pose
+
+    return triangulator
+
+
+class Player:
+    def __init__(self, config: PlayerConfig = PlayerConfig(), field: FieldConfig = DEFAULT_FIELD) -> None:
+        self.config = config
+        self.field = field
+        self.perceptor = Perceptor()
+        self.self_locator = SelfLocator(field_config=field)
+        self.ball_filter = BallFilter()
+        self.behavior = FieldPlayerBehavior(field=field, triangulator=make_triangulator(field))
+        self.motion = MotionEngine()
+        self.status = MotionStatus(motion="stand", done=True)
+        self.pose = self.self_locator.pose
+        self.ball = BallEstimate(0.0, 0.0)
+        self.percepts: Percepts | None = None
+        self.last_image: np.ndarray | None = None
+        self._started = False
+
+    def step(self, frame: SensorFrame) -> ActuatorCommand:
+        if not self._started:
+            self.motion.reset(frame)
+            self._started = True
+        # perception: only when the camera brought a new image
+        percepts = self.perceptor(frame, self.config.camera)
+        if percepts is not None:
+            self.percepts = percepts
+            self.last_image = frame.images[self.config.camera].pixels_rgb
+        # localization: odometry from the last motion status, landmarks from this image
+        self.pose = self.self_locator.update_from_status(self.status, () if percepts is None else percepts)
+        self.ball = self.ball_filter.step(frame.time_s, None if percepts is None else percepts, self.pose)
+        # behavior: the automaton decides
+        request, _events = self.behavior.step(
+            BehaviorInputs(frame.time_s, percepts, self.pose, self.ball, self.status, self.config.attack)
+        )
+        # motion: joint targets for this tick
+        command, self.status = self.motion.step(frame, request)
+        return command
+
+    @property
+    def debug(self) -> PlayerDebug:
+        return PlayerDebug(self.behavior.state, self.status.motion, self.pose, self.ball, self.percepts,
+                           self.last_image, self.behavior.log, dict(self.behavior.counts))
+
+
+__all__ = ["Player", "PlayerConfig", "PlayerDebug", "MotionRequest"]
