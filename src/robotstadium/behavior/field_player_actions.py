@@ -98,6 +98,15 @@ def act_e4(s, m, c, field) -> MotionRequest:
     return MotionRequest("stand", head=head.follow_ball(s, m, c), request_id=m.request_id)
 
 
+def _approach_target(robot, ball, c: FieldPlayerConfig, field: FieldConfig, colour: str) -> tuple[float, float]:
+    """E5's goal: a point behind the ball on the kick line, or first a detour around the ball."""
+    direction = kick_direction_rad(ball, field, colour)
+    detour = detour_waypoint(robot, ball, direction, c.approach_behind_m, c.detour_radius_m)
+    if detour is not None:
+        return detour
+    return (ball[0] - c.approach_behind_m * math.cos(direction), ball[1] - c.approach_behind_m * math.sin(direction))
+
+
 def act_e5(s, m, c, field) -> MotionRequest:
     look = head.follow_ball(s, m, c)
     if s.ball_rel is None:
@@ -105,15 +114,16 @@ def act_e5(s, m, c, field) -> MotionRequest:
     if s.pose is None or s.ball_field is None:  # never localised: straight at the ball
         vx, vy, vth = walk_velocities(s.ball_rel, None, c.walk)
         return MotionRequest("walk", vx, vy, vth, head=look, request_id=m.request_id)
-    if m.plan_ball is None or math.dist(m.plan_ball, s.ball_field) > c.replan_distance_m:
-        m.replans += m.plan_ball is not None  # the ball moved: a new path from here
-        m.plan_ball = s.ball_field
-    direction = kick_direction_rad(m.plan_ball, field, s.attack_colour)
     robot = (s.pose.x_m, s.pose.y_m)
-    target = detour_waypoint(robot, m.plan_ball, direction, c.approach_behind_m, c.detour_radius_m)
-    if target is None:
-        target = (m.plan_ball[0] - c.approach_behind_m * math.cos(direction),
-                  m.plan_ball[1] - c.approach_behind_m * math.sin(direction))
+    target = _approach_target(robot, m.plan_ball, c, field, s.attack_colour) if m.plan_ball else None
+    # Replan when the ball has moved away from the plan, or when the plan's end is reached with
+    # the ball still not at the feet (it crept on while the robot walked).
+    if target is None or math.dist(m.plan_ball, s.ball_field) > c.replan_distance_m \
+            or math.dist(robot, target) < c.replan_arrived_m:
+        m.replans += m.plan_ball is not None and math.dist(m.plan_ball, s.ball_field) > 1e-3
+        m.plan_ball = s.ball_field
+        target = _approach_target(robot, m.plan_ball, c, field, s.attack_colour)
+    direction = kick_direction_rad(m.plan_ball, field, s.attack_colour)
     vx, vy, vth = walk_velocities(field_to_robot(s.pose, *target), wrap_rad(direction - s.pose.theta_rad), c.walk)
     return MotionRequest("walk", vx, vy, vth, head=look, request_id=m.request_id)
 

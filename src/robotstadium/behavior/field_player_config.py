@@ -40,11 +40,12 @@ class FieldPlayerConfig:
     ball_at_feet_m: float = 0.35  # E5: T9 below
     ball_lost_s: float = 3.0  # no sighting for this long: T8 *(choice)*
     replan_distance_m: float = 0.15  # the ball moved this far from the plan: replan
+    replan_arrived_m: float = 0.05  # the plan's end reached without T9: replan from the ball now
     bottom_camera_below_m: float = 0.7  # track the ball with the bottom camera nearer than this
     image_width_px: int = nao.CAMERA_WIDTH_PX
     image_height_px: int = nao.CAMERA_HEIGHT_PX
     # --- approach and kick stance (E5, E6) -------------------------------------------------
-    approach_behind_m: float = 0.30  # E5 walks to this far behind the ball, on the kick line
+    approach_behind_m: float = 0.25  # E5 walks to this far behind the ball, on the kick line
     detour_radius_m: float = 0.35  # pass the ball at this distance when on its goal side
     kick_ball_ahead_m: float = 0.17  # forward kick: ball 0.15-0.2 m ahead of the torso
     kick_foot_offset_y_m: float = nao.HIP_OFFSET_Y_M  # in front of the kicking foot

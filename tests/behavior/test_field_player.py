@@ -1,0 +1,133 @@
+"""The field player on the kinematic toy world (a test double): it scores, gets up, replans."""
+
+from __future__ import annotations
+
+import math
+
+import pytest
+
+from robotstadium.behavior.field_player import FieldPlayerBehavior
+from robotstadium.behavior.geometry import direction_rad, goal_centre, wrap_rad
+from robotstadium.field import DEFAULT_FIELD
+from robotstadium.representations import RobotPose
+
+from .toy_world import ToyConfig, ToyWorld, run
+
+GOAL = goal_centre(DEFAULT_FIELD, "yellow")
+
+
+def _events(behavior: FieldPlayerBehavior) -> list[str]:
+    return [record.event for record in behavior.log]
+
+
+def _assert_kicks_toward_goal(world: ToyWorld) -> None:
+    hits = [k for k in world.kicks if k.hit]
+    assert hits, f"no kick reached the ball: {world.kicks}"
+    for kick in hits:
+        wanted = direction_rad(kick.ball_before, GOAL)
+        heading = kick.robot.theta_rad + {"forward": 0.0, "side": math.pi / 2 if kick.foot == "right" else -math.pi / 2}[kick.style]
+        assert abs(wrap_rad(heading - wanted)) < math.radians(12.0)
+
+
+@pytest.mark.parametrize("robot, ball", [
+    ((-1.0, 0.0, 0.0), (0.5, 0.3)),  # facing the goal, ball ahead
+    ((1.5, 1.0, math.pi), (0.0, -1.0)),  # facing away from the goal: E1 must turn (T1)
+    ((2.0, -1.5, 2.0), (2.2, 0.5)),  # between ball and goal: walks around the ball
+    ((-2.0, 1.5, -1.0), (-2.5, -1.5)),  # far from the goal: several kicks
+])
+def test_reaches_the_ball_and_kicks_toward_the_goal(robot, ball):
+    world = ToyWorld(RobotPose(*robot), ball)
+    behavior = FieldPlayerBehavior()
+    run(world, behavior, lambda w, b: w.goal is not None, max_time_s=90.0)
+    assert world.goal == "yellow", behavior.log
+    _assert_kicks_toward_goal(world)
+    events = _events(behavior)
+    # The paper's cycle, in order: goal, located, ball found, at the feet, positioned, kicked.
+    cycle = [e for e in events if e in ("T2", "T3", "T5", "T10", "T11")]
+    assert cycle[:5] == ["T2", "T3", "T5", "T10", "T11"]
+    assert "T7" in events or "T6" in events
+
+
+def test_goal_behind_the_robot_sweeps_then_turns():
+    world = ToyWorld(RobotPose(1.5, 1.0, math.pi), (0.0, -1.0))
+    behavior = FieldPlayerBehavior()
+    run(world, behavior, lambda w, b: b.counts["T2"] > 0, max_time_s=30.0)
+    first = behavior.log[0]
+    assert first.event == "T1" and first.cause["posts"] in ("none", "left_only", "right_only")
+    assert behavior.log[-1].cause["posts"] == "both"
+    assert abs(wrap_rad(world.robot.theta_rad - math.pi)) > math.radians(30.0)  # it did turn
+
+
+def test_e2_triangulates_when_the_world_model_has_no_pose():
+    world = ToyWorld(RobotPose(-1.0, 0.5, 0.3), (0.8, -0.6), ToyConfig(pose_valid=False))
+    behavior = FieldPlayerBehavior()
+    run(world, behavior, lambda w, b: w.goal is not None, max_time_s=60.0)
+    located = next(r for r in behavior.log if r.event == "T3")
+    assert located.cause["source"] == "triangulation"
+    assert math.hypot(located.cause["x_m"] + 1.0, located.cause["y_m"] - 0.5) < 0.15
+    assert world.goal == "yellow"
+
+
+def test_injected_triangulator_is_called_with_both_posts():
+    calls = []
+
+    def oracle(posts, colour, odometry):
+        calls.append(({p.side for p in posts}, colour))
+        return RobotPose(-1.0, 0.0, 0.0, 0.05, 0.02, True)
+
+    world = ToyWorld(RobotPose(-1.0, 0.0, 0.0), (0.5, 0.3), ToyConfig(pose_valid=False))
+    behavior = FieldPlayerBehavior(triangulator=oracle)
+    run(world, behavior, lambda w, b: b.counts["T3"] > 0, max_time_s=20.0)
+    assert calls and calls[0] == ({"left", "right"}, "yellow")
+    assert behavior.log[-1].cause["source"] == "triangulation"
+
+
+def test_fall_leads_to_e8_then_e1_and_still_scores():
+    world = ToyWorld(RobotPose(-1.5, 0.0, 0.0), (0.5, 0.5))
+    behavior = FieldPlayerBehavior()
+    run(world, behavior, lambda w, b: b.state == "E5" and w.time_s > 5.0, max_time_s=30.0)
+    assert behavior.state == "E5"
+    world.knock_down("fallen_back")
+    request, fired = behavior.step(world.inputs())
+    assert fired == ("T12",) and behavior.state == "E8" and request.kind == "get_up"
+    assert behavior.log[-1].cause == {"fallen": "fallen_back"}
+    world.apply(request)
+    run(world, behavior, lambda w, b: b.state != "E8", max_time_s=world.time_s + 10.0)
+    assert behavior.log[-1].event == "T13" and behavior.state == "E1"
+    run(world, behavior, lambda w, b: w.goal is not None, max_time_s=world.time_s + 60.0)
+    assert world.goal == "yellow"
+
+
+def test_ball_moved_during_the_walk_replans_and_scores():
+    world = ToyWorld(RobotPose(-2.0, 0.0, 0.0), (0.0, 0.0))
+    behavior = FieldPlayerBehavior()
+    run(world, behavior, lambda w, b: b.state == "E5" and w.robot.x_m > -1.5, max_time_s=30.0)
+    assert behavior.state == "E5" and behavior.replans == 0
+    world.ball = (-0.5, 1.2)  # as the paper's experimenter did: the ball moves during the walk
+    run(world, behavior, lambda w, b: b.replans > 0 or b.state != "E5", max_time_s=world.time_s + 5.0)
+    assert behavior.replans >= 1 and behavior.state == "E5"
+    run(world, behavior, lambda w, b: w.goal is not None, max_time_s=world.time_s + 90.0)
+    assert world.goal == "yellow"
+    first_hit = next(k for k in world.kicks if k.hit)
+    assert math.dist(first_hit.ball_before, (-0.5, 1.2)) < 0.05  # it kicked the moved ball
+
+
+def test_ball_lost_during_the_walk_goes_back_to_search():
+    world = ToyWorld(RobotPose(-2.0, 0.0, 0.0), (0.5, 0.0), ToyConfig(pose_valid=True))
+    behavior = FieldPlayerBehavior()
+    run(world, behavior, lambda w, b: b.state == "E5", max_time_s=30.0)
+    world.ball_hidden = True
+    world.ball_last_seen_s = world.time_s  # the estimate says when it was last seen; no more sightings
+    run(world, behavior, lambda w, b: b.state != "E5", max_time_s=world.time_s + 10.0)
+    lost = behavior.log[-1]
+    assert (lost.from_state, lost.event, lost.to_state) == ("E5", "T8", "E3")
+    assert lost.cause["ball_age_s"] > behavior.config.ball_lost_s
+
+
+def test_side_kick_when_the_goal_is_ninety_degrees_off():
+    world = ToyWorld(RobotPose(1.7, 0.9, -math.pi / 2 - 0.2), (1.7, 0.5))
+    behavior = FieldPlayerBehavior()
+    run(world, behavior, lambda w, b: len(w.kicks) > 0, max_time_s=30.0)
+    kick = world.kicks[0]
+    assert kick.style == "side" and kick.foot == "right" and kick.hit
+    _assert_kicks_toward_goal(world)
