@@ -226,12 +226,18 @@ class Simulation:
         m, d = self.model, self.data
         dt = m.opt.timestep
         max_delta = nao.JOINT_MAX_SPEED_RADPS * dt
-        for _ in range(self.substeps):
-            # the servo boards move their set-point no faster than the motor's speed limit
-            self._ctrl_target += np.clip(desired - self._ctrl_target, -max_delta, max_delta)
+        # the servo boards move their set-point no faster than the motor's speed limit
+        gap = desired - self._ctrl_target
+        if not self._pushes and np.all(np.abs(gap) <= max_delta):
+            self._ctrl_target = desired.copy()  # reached within the first substep: one call for all
             d.ctrl[self._act] = self._ctrl_target
-            self._apply_pushes(dt)
-            mujoco.mj_step(m, d)
+            mujoco.mj_step(m, d, nstep=self.substeps)
+        else:
+            for _ in range(self.substeps):
+                self._ctrl_target += np.clip(desired - self._ctrl_target, -max_delta, max_delta)
+                d.ctrl[self._act] = self._ctrl_target
+                self._apply_pushes(dt)
+                mujoco.mj_step(m, d)
         self.time_s += self.substeps * dt
         self._check_stable()
         return [self._frame(r, commands[r].cameras) for r in range(self.robot_count)]
@@ -305,6 +311,8 @@ class Simulation:
     def _apply_pushes(self, dt: float) -> None:
         xf = self.data.xfrc_applied
         xf[self._torso_body, :3] = 0.0
+        if not self._pushes:
+            return
         live = []
         for robot, force, until in self._pushes:
             if self.data.time < until:
