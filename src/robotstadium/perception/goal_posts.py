@@ -1,0 +1,199 @@
+"""Goal posts, the paper's way (Section V.B, Fig. 5): scan a horizontal band for the goal colour.
+
+Runs of goal-coloured columns in a band 7 px high are post candidates. The band lies on the
+horizon (the image row of the camera's own height): the paper's image-centre band when the head is
+level, and a band every post still crosses when the head pitches, since posts (0.9 m) are taller
+than the camera is high (about 0.5 m). Each candidate is grown up and down its columns; the
+pixels above it tell the left post from the right (the crossbar runs from the top of the post
+towards the other post); a stack of yellow and blue is a beacon, not a post. The bearing comes from
+the column through the camera pose; the distance from the post's foot where it stands on visible
+carpet.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from robotstadium.field import FieldConfig
+from robotstadium.perception import colour_table as ct
+from robotstadium.perception.camera_model import CameraView
+from robotstadium.representations import GoalPostPercept
+
+GOAL_COLOURS = {"yellow": ct.YELLOW, "blue": ct.BLUE}
+
+
+@dataclass(frozen=True)
+class GoalPostConfig:
+    band_height_px: int = 7  # the paper: 5 to 11
+    column_fill: float = 0.5  # share of a band column in goal colour for it to count
+    max_gap_px: int = 1  # gaps this wide inside a run are bridged (anti-aliased edges)
+    min_width_px: int = 2
+    row_fill: float = 0.5  # share of a candidate's row in goal colour while growing it
+    min_height_to_width: float = 2.0  # posts are tall; a crossbar seen in the band is not
+    crossbar_rows: int = 3  # rows at the post's top searched for the crossbar
+    crossbar_min_px: int = 3  # the crossbar must run at least this far beside the post
+    width_tolerance: float = 0.5  # measured width may differ from the foot-distance width by this share
+
+
+@dataclass(frozen=True)
+class PostCandidate:
+    """A goal-coloured run in the band grown into a vertical segment (image pixels, inclusive)."""
+
+    colour: str
+    left_px: int
+    right_px: int
+    top_px: int
+    bottom_px: int
+    band_row_px: float
+
+    @property
+    def width_px(self) -> int:
+        return self.right_px - self.left_px + 1
+
+    @property
+    def height_px(self) -> int:
+        return self.bottom_px - self.top_px + 1
+
+    @property
+    def centre_x_px(self) -> float:
+        return (self.left_px + self.right_px) / 2.0
+
+
+def band_rows(view: CameraView, width: int, height: int, band_height_px: int) -> np.ndarray:
+    """(band_height, width) row indices of the scan band, following the horizon line."""
+    half = band_height_px // 2
+    h0, h1 = view.horizon_row_px(0.0), view.horizon_row_px(width - 1.0)
+    if h0 is None or h1 is None:
+        centre = np.full(width, (height - 1) / 2.0)
+    else:
+        centre = np.linspace(h0, h1, width)
+    centre = np.clip(np.rint(centre), half, height - 1 - half).astype(np.int32)
+    return centre[None, :] + np.arange(-half, half + 1, dtype=np.int32)[:, None]
+
+
+def _runs(hit: np.ndarray, max_gap: int) -> list[tuple[int, int]]:
+    """Inclusive [start, end] runs of True, bridging gaps up to max_gap."""
+    idx = np.flatnonzero(hit)
+    if idx.size == 0:
+        return []
+    breaks = np.flatnonzero(np.diff(idx) > max_gap + 1)
+    starts = np.concatenate(([idx[0]], idx[breaks + 1]))
+    ends = np.concatenate((idx[breaks], [idx[-1]]))
+    return list(zip(starts.tolist(), ends.tolist()))
+
+
+def find_candidates(labels: np.ndarray, rows: np.ndarray, colour: str, cfg: GoalPostConfig) -> list[PostCandidate]:
+    """Runs of goal colour in the band `rows` (from band_rows), grown along their columns."""
+    height, width = labels.shape
+    band = labels[rows, np.arange(width)[None, :]] == GOAL_COLOURS[colour]
+    hit = band.sum(axis=0) >= cfg.column_fill * rows.shape[0]
+    out = []
+    for u0, u1 in _runs(hit, cfg.max_gap_px):
+        if u1 - u0 + 1 < cfg.min_width_px:
+            continue
+        centre_row = int(np.median(rows[rows.shape[0] // 2, u0 : u1 + 1]))
+        strip = (labels[:, u0 : u1 + 1] == GOAL_COLOURS[colour]).mean(axis=1) >= cfg.row_fill
+        if not strip[centre_row]:
+            continue
+        top = centre_row
+        while top > 0 and strip[top - 1]:
+            top -= 1
+        bottom = centre_row
+        while bottom < height - 1 and strip[bottom + 1]:
+            bottom += 1
+        out.append(PostCandidate(colour, u0, u1, top, bottom, float(centre_row)))
+    return out
+
+
+def _is_stacked(labels: np.ndarray, c: PostCandidate) -> bool:
+    """A beacon: the other goal colour directly above or below the candidate in its columns."""
+    other = ct.BLUE if c.colour == "yellow" else ct.YELLOW
+    cols = labels[:, c.left_px : c.right_px + 1]
+    for row in (c.top_px - 1, c.top_px - 2, c.bottom_px + 1, c.bottom_px + 2):
+        if 0 <= row < labels.shape[0] and (cols[row] == other).mean() >= 0.5:
+            return True
+    return False
+
+
+def crossbar_side(labels: np.ndarray, c: PostCandidate, cfg: GoalPostConfig) -> str:
+    """'left' when the crossbar leaves the top of the post to the right (the post is the goal's
+    left one, seen from the field), 'right' for the opposite, 'unknown' when no crossbar is seen."""
+    code = GOAL_COLOURS[c.colour]
+    height, width = labels.shape
+    reach_left = reach_right = 0
+    for row in range(c.top_px, min(height, c.top_px + cfg.crossbar_rows)):
+        line = labels[row] == code
+        u = c.left_px - 1
+        while u >= 0 and line[u]:
+            u -= 1
+        reach_left = max(reach_left, c.left_px - 1 - u)
+        u = c.right_px + 1
+        while u < width and line[u]:
+            u += 1
+        reach_right = max(reach_right, u - c.right_px - 1)
+    longer, shorter = max(reach_left, reach_right), min(reach_left, reach_right)
+    if longer < max(cfg.crossbar_min_px, c.width_px // 2) or longer < 2 * shorter:
+        return "unknown"
+    return "left" if reach_right > reach_left else "right"
+
+
+def _foot_visible(labels: np.ndarray, c: PostCandidate) -> bool:
+    """The foot is seen when the post ends on carpet (green or a white line) inside the image."""
+    if c.bottom_px >= labels.shape[0] - 1:
+        return False
+    below = labels[c.bottom_px + 1, c.left_px : c.right_px + 1]
+    return bool(2 * np.count_nonzero((below == ct.GREEN) | (below == ct.WHITE)) >= below.size)
+
+
+def detect_posts(
+    labels: np.ndarray, view: CameraView, field: FieldConfig, cfg: GoalPostConfig = GoalPostConfig(),
+    head_yaw_rad: float = 0.0, head_pitch_rad: float = 0.0,
+) -> tuple[GoalPostPercept, ...]:
+    """Every goal post in a segmented image, left to right, yellow then blue."""
+    radius_m = field.goal_post_diameter_m / 2.0
+    percepts: list[GoalPostPercept] = []
+    rows = band_rows(view, labels.shape[1], labels.shape[0], cfg.band_height_px)
+    for colour in GOAL_COLOURS:
+        found = []
+        for c in find_candidates(labels, rows, colour, cfg):
+            touches_top = c.top_px == 0
+            if c.height_px < cfg.min_height_to_width * c.width_px and not touches_top:
+                continue
+            if _is_stacked(labels, c):
+                continue
+            distance = position = None
+            if _foot_visible(labels, c):
+                ground = view.intersect_height(c.centre_x_px, c.bottom_px + 0.5, 0.0)
+                if ground is not None:
+                    # the foot pixel is the post's front face: its centre lies one radius further
+                    horiz = ground[:2] - view.position_m[:2]
+                    centre = ground[:2] + radius_m * horiz / max(np.linalg.norm(horiz), 1e-9)
+                    expected_w = view.focal_px * field.goal_post_diameter_m / max(np.linalg.norm(horiz), 1e-3)
+                    if abs(c.width_px - expected_w) > cfg.width_tolerance * expected_w + 1.5:
+                        continue  # a goal-coloured blob whose size does not fit a post there
+                    position = (float(centre[0]), float(centre[1]))
+                    distance = math.hypot(*position)
+            side = crossbar_side(labels, c, cfg)
+            bearing = view.bearing_rad(c.centre_x_px, c.band_row_px)
+            found.append((c, side, bearing, distance, position))
+        found = _resolve_sides(found)
+        for c, side, bearing, distance, position in found:
+            percepts.append(GoalPostPercept(
+                colour=colour, side=side, bearing_rad=bearing, image_x_px=c.centre_x_px, distance_m=distance,
+                head_yaw_rad=head_yaw_rad, head_pitch_rad=head_pitch_rad, image_top_px=c.top_px,
+                image_bottom_px=c.bottom_px, width_px=c.width_px, position_m=position,
+            ))
+    return tuple(percepts)
+
+
+def _resolve_sides(found: list) -> list:
+    """Two posts of one goal: the image order settles what the crossbar test left open."""
+    if len(found) != 2:
+        return found
+    (a, sa, *ra), (b, sb, *rb) = sorted(found, key=lambda f: f[0].centre_x_px)
+    if sa == sb or "unknown" in (sa, sb):
+        sa, sb = "left", "right"
+    return [(a, sa, *ra), (b, sb, *rb)]

@@ -1,0 +1,96 @@
+"""Commands of the vision stage: `calibrate` (the colour table) and `perception-bench` (its figures)."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import typer
+
+
+def _error(message: str) -> None:
+    typer.echo(f"error: {message}", err=True)
+    raise typer.Exit(2)
+
+
+def _progress(total: int, label: str):
+    """A Rich progress bar on stderr; returns (context manager, advance-to(n) callback)."""
+    from rich.console import Console
+    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeRemainingColumn
+
+    progress = Progress(TextColumn(label), BarColumn(), MofNCompleteColumn(), TimeRemainingColumn(),
+                        console=Console(stderr=True), transient=True)
+    task = progress.add_task(label, total=total)
+    return progress, lambda n: progress.update(task, completed=n)
+
+
+def calibrate_command(
+    out: Path = typer.Option(None, "--out", help="table file to write (default: the package's colour_table.npz)"),
+    images: int = typer.Option(400, "--images", help="rendered images to calibrate on"),
+    seed: int = typer.Option(1, "--seed", help="seed of the scenes"),
+    robots: int = typer.Option(6, "--robots", help="robots in the scenes (markers of both teams), 1-6"),
+    json_out: bool = typer.Option(False, "--json", help="print a JSON summary as the last line"),
+) -> None:
+    """Build the colour table from rendered camera images labelled by the simulator's segmentation."""
+    from robotstadium.perception import colour_table as ct
+    from robotstadium.tools import calibrate as cal
+
+    if images < 1:
+        _error(f"--images must be at least 1, got {images}")
+    if not 1 <= robots <= 6:
+        _error(f"--robots must be 1..6, got {robots}")
+    target = Path(out) if out is not None else ct.default_table_path()
+    if target.exists() and target.is_dir():
+        _error(f"--out {target} is a directory; give a file name such as {target / 'colour_table.npz'}")
+    config = cal.CalibrationConfig(images=images, seed=seed, robots=robots)
+    progress, advance = _progress(images, "calibrating")
+    with progress:
+        counts = cal.collect_counts(config, advance)
+    table = ct.table_from_counts(counts, min_count=config.min_count, min_share=config.min_share)
+    table.save(target)
+    recall = cal.pixel_accuracy(table, counts)
+    summary = {"out": str(target), "images": images, "seed": seed, "pixel_recall": recall}
+    typer.echo(f"colour table written to {target} ({images} images)")
+    for name, value in recall.items():
+        typer.echo(f"  {name:8s} {value:.4f} of its pixels classified right")
+    if json_out:
+        typer.echo(json.dumps(summary))
+
+
+def perception_bench_command(
+    out: Path = typer.Option(Path("runs/perception-bench"), "--out", help="folder for results and pictures"),
+    samples: int = typer.Option(200, "--samples", help="seeded robot poses and head angles"),
+    seed: int = typer.Option(0, "--seed"),
+    table: Path = typer.Option(None, "--table", help="colour table file (default: the committed one)"),
+    pictures: int = typer.Option(6, "--pictures", help="segmented frames with detections to write as PNG"),
+    json_out: bool = typer.Option(False, "--json", help="print the figures as one JSON object, last line"),
+) -> None:
+    """Vision and triangulation figures on images rendered by the stadium."""
+    from robotstadium.perception import colour_table as ct
+    from robotstadium.tools import perception_bench as bench
+
+    if samples < 1:
+        _error(f"--samples must be at least 1, got {samples}")
+    if pictures < 0:
+        _error(f"--pictures must be 0 or more, got {pictures}")
+    if out.exists() and not out.is_dir():
+        _error(f"--out {out} exists and is not a folder")
+    try:
+        colour_table = ct.load_table(table) if table is not None else ct.load_default_table()
+    except ct.ColourTableError as exc:
+        _error(str(exc))
+    out.mkdir(parents=True, exist_ok=True)
+    progress, advance = _progress(samples, "perception bench")
+    with progress:
+        figures = bench.run_bench(bench.BenchConfig(samples=samples, seed=seed, pictures=pictures), colour_table, out, advance)
+    for key, value in figures.items():
+        if not isinstance(value, (dict, list)):
+            typer.echo(f"{key:32s} {value}")
+    typer.echo(f"results in {out}")
+    if json_out:
+        typer.echo(json.dumps(figures))
+
+
+def register(app: typer.Typer) -> None:
+    app.command("calibrate")(calibrate_command)
+    app.command("perception-bench")(perception_bench_command)
