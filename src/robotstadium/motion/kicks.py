@@ -36,7 +36,7 @@ class KickGeometry:
 #: right-foot kicks; the left ones mirror y and the direction
 RIGHT_KICK_GEOMETRY: dict[KickStyle, KickGeometry] = {
     "forward": KickGeometry(ball_x_m=0.15, ball_y_m=-0.04, direction_rad=0.0, tolerance_m=0.02),
-    "side": KickGeometry(ball_x_m=0.155, ball_y_m=0.03, direction_rad=1.5708, tolerance_m=0.015),
+    "side": KickGeometry(ball_x_m=0.16, ball_y_m=0.03, direction_rad=1.5708, tolerance_m=0.015),
 }
 
 
