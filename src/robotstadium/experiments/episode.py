@@ -111,7 +111,7 @@ def run_episode(cfg: EpisodeConfig, player_factory: Callable | None = None,
             event = ball_rules.ball_out(cfg.field, t, b.x_m, b.y_m, b.z_m, last_touch)
             if event is not None:
                 recorder.event(event.kind, t, {"x_m": event.x_m, "y_m": event.y_m})
-                if event.kind.startswith("goal_"):
+                if event.kind in ("goal_yellow", "goal_blue"):
                     outcome = "goal" if event.kind == f"goal_{cfg.attack}" else "own_goal"
                     goal_time = t
                     recorder.tick(sim, player, truth, force_frame=True)

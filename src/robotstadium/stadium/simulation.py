@@ -330,6 +330,20 @@ class Simulation:
         d.qvel[self._ball_v: self._ball_v + 6] = (vx_mps, vy_mps, 0, 0, 0, 0)
         mujoco.mj_forward(self.model, d)
 
+    def place_robot(self, robot: int, placement: Placement) -> None:
+        """The referee's hand lifts a robot and stands it elsewhere (a removal penalty, as the
+        RobotStadium supervisor did). Never used by a player; joint angles are kept."""
+        if not self.config.world.field.inside_carpet(placement.x_m, placement.y_m):
+            raise ValueError(f"placement ({placement.x_m:.2f}, {placement.y_m:.2f}) m is outside the carpet")
+        d = self.data
+        q = d.qpos[self._qadr[robot, :-1]].copy()
+        sole_z = min(t[2, 3] for t in kinematics.sole_transforms(q).values())
+        a = self._root_q[robot]
+        d.qpos[a: a + 3] = (placement.x_m, placement.y_m, -sole_z + 0.002)
+        d.qpos[a + 3: a + 7] = (math.cos(placement.theta_rad / 2), 0, 0, math.sin(placement.theta_rad / 2))
+        d.qvel[self._root_v[robot]: self._root_v[robot] + 6] = 0.0
+        mujoco.mj_forward(self.model, d)
+
     def deliver(self, robot: int, datagram: bytes) -> None:
         """A datagram for a robot: it arrives in the robot's next SensorFrame.received."""
         self._inbox[robot].append(bytes(datagram))

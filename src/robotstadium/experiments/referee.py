@@ -1,0 +1,237 @@
+"""The simulated GameController and referee of a match (ground truth, the referee's door only).
+
+INITIAL -> READY -> SET -> PLAYING -> (goal: READY, kick-off by the team that conceded) ...;
+two halves with the side swap (half-time skipped in simulation), FINISHED at the end or at a
+10-goal difference. The ball out is handled by `ball_rules` (throw-in, goal kick, corner).
+A robot fallen for too long (incapable) or off the field for too long is removed for 30 s: the
+referee's hand lifts it to the touch line of its own half, as the RobotStadium supervisor did, and
+it walks back in when unpenalised. Every 0.5 s the same 688-byte packets that the real
+GameController sends are handed to every robot through the simulator.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+from robotstadium.experiments import ball_rules
+from robotstadium.field import DEFAULT_FIELD, FieldConfig
+from robotstadium.gamecontroller.constants import GameState, Penalty, SecondaryState
+from robotstadium.gamecontroller.sender import MatchSetup, PacketBuilder
+
+
+@dataclass(frozen=True)
+class RefereeConfig:
+    half_s: float = 600.0
+    initial_s: float = 2.0
+    ready_s: float = 20.0  # walking to the kick-off positions
+    set_s: float = 3.0
+    packet_interval_s: float = 0.5
+    removal_s: float = 30.0
+    incapable_after_s: float = 20.0  # fallen this long without getting up: removed
+    off_field_after_s: float = 5.0
+    off_field_margin_m: float = 0.4
+    goal_difference_limit: int = 10
+    touch_distance_m: float = 0.2  # a robot this close to the ball touched it
+    set_piece_s: float = 10.0  # how long a throw-in / goal kick / corner is announced
+    players_per_team: int = 3
+    field: FieldConfig = field(default_factory=lambda: DEFAULT_FIELD)
+
+
+@dataclass
+class RefereeEvent:
+    time_s: float
+    kind: str
+    detail: dict
+
+    def to_json(self) -> dict:
+        return {"t": round(self.time_s, 2), "event": self.kind, **self.detail}
+
+
+class Referee:
+    """Call `tick(sim)` after every control tick; read `events`, `score`, `finished`."""
+
+    def __init__(self, config: RefereeConfig = RefereeConfig(), setup: MatchSetup = MatchSetup()) -> None:
+        self.config = config
+        self.setup = setup
+        self.builder = PacketBuilder(setup)
+        self.state = GameState.INITIAL
+        self.first_half = True
+        self.state_since_s = 0.0
+        self.half_started_s: float | None = None
+        self.played_s = 0.0  # PLAYING time of the current half
+        self.score = [0, 0]
+        self.kick_off_team_index = 0
+        self.secondary: tuple[int, int, float] = (SecondaryState.NORMAL, 0, 0.0)  # state, team index, until
+        self.penalties: dict[int, tuple[int, float]] = {}  # robot index -> (penalty, until time)
+        self._fallen_since: dict[int, float] = {}
+        self._off_since: dict[int, float] = {}
+        self._last_touch_team: int | None = None
+        self._next_packet_s = 0.0
+        self.events: list[RefereeEvent] = []
+        self.goals: list[dict] = []
+        self.finished = False
+        self.returns_received = 0
+
+    # --- helpers -------------------------------------------------------------------------------
+    def team_of(self, robot: int) -> int:
+        return robot // self.config.players_per_team
+
+    def attacks(self, team: int) -> str:
+        """The goal colour a team attacks now: team 0 attacks yellow (+x) in the first half."""
+        yellow = (team == 0) == self.first_half
+        return "yellow" if yellow else "blue"
+
+    def _event(self, t: float, kind: str, **detail) -> None:
+        self.events.append(RefereeEvent(t, kind, detail))
+
+    def _enter(self, state: int, t: float) -> None:
+        self.state, self.state_since_s = state, t
+        self._event(t, "state", state=GameState(state).name, first_half=self.first_half, score=list(self.score))
+
+    # --- one tick ------------------------------------------------------------------------------
+    def tick(self, sim) -> None:
+        t = sim.time_s
+        cfg = self.config
+        if self.finished:
+            self._send(sim, t)
+            return
+        if self.state == GameState.INITIAL and t - self.state_since_s >= cfg.initial_s:
+            self._enter(GameState.READY, t)
+        elif self.state == GameState.READY and t - self.state_since_s >= cfg.ready_s:
+            sim.place_ball(0.0, 0.0)
+            self._enter(GameState.SET, t)
+        elif self.state == GameState.SET and t - self.state_since_s >= cfg.set_s:
+            self._enter(GameState.PLAYING, t)
+        elif self.state == GameState.PLAYING:
+            self.played_s += sim.config.control_timestep_s
+            self._watch_ball(sim, t)
+            self._watch_robots(sim, t)
+            if self.played_s >= cfg.half_s and not self.finished:
+                self._end_half(sim, t)
+        self._release_penalties(sim, t)
+        self._read_returns(sim)
+        self._send(sim, t)
+
+    def _watch_ball(self, sim, t: float) -> None:
+        truth = sim.truth()
+        b = truth.ball
+        for r, robot in enumerate(truth.robots):
+            if r not in self.penalties and math.hypot(robot.x_m - b.x_m, robot.y_m - b.y_m) < self.config.touch_distance_m:
+                self._last_touch_team = self.team_of(r)
+        last_attacks = None if self._last_touch_team is None else self.attacks(self._last_touch_team)
+        event = ball_rules.ball_out(self.config.field, t, b.x_m, b.y_m, b.z_m, last_attacks)
+        if event is None:
+            return
+        if event.kind in ("goal_yellow", "goal_blue"):
+            colour = event.kind[5:]
+            team = 0 if self.attacks(0) == colour else 1
+            self.score[team] += 1
+            self.goals.append({"t": round(t, 2), "team": team, "goal": colour,
+                               "touched_last_by_team": self._last_touch_team, "own_goal": self._last_touch_team not in (None, team)})
+            self._event(t, "goal", team=team, score=list(self.score))
+            self.kick_off_team_index = 1 - team
+            self._last_touch_team = None
+            if abs(self.score[0] - self.score[1]) >= self.config.goal_difference_limit:
+                self._finish(t, "goal difference")
+                return
+            sim.place_ball(0.0, 0.0)
+            self._enter(GameState.READY, t)
+            return
+        sim.place_ball(*event.replace_xy_m)
+        for_team = 1 - self._last_touch_team if self._last_touch_team is not None else 0
+        secondary = {"throw_in": SecondaryState.THROW_IN, "goal_kick": SecondaryState.GOAL_KICK,
+                     "corner_kick": SecondaryState.CORNER_KICK}[event.kind]
+        self.secondary = (secondary, for_team, t + self.config.set_piece_s)
+        self._event(t, event.kind, for_team=for_team, x_m=round(event.x_m, 2), y_m=round(event.y_m, 2),
+                    placed=[round(v, 2) for v in event.replace_xy_m])
+
+    def _watch_robots(self, sim, t: float) -> None:
+        cfg = self.config
+        f = cfg.field
+        for r, robot in enumerate(sim.truth().robots):
+            if r in self.penalties:
+                continue
+            if not robot.upright:
+                self._fallen_since.setdefault(r, t)
+            else:
+                self._fallen_since.pop(r, None)
+            off = not f.inside_field(robot.x_m, robot.y_m, margin_m=-cfg.off_field_margin_m)
+            if off:
+                self._off_since.setdefault(r, t)
+            else:
+                self._off_since.pop(r, None)
+            if t - self._fallen_since.get(r, t) >= cfg.incapable_after_s:
+                self._penalise(sim, r, t, Penalty.PICKUP_OR_INCAPABLE, "fallen too long")
+            elif t - self._off_since.get(r, t) >= cfg.off_field_after_s:
+                self._penalise(sim, r, t, Penalty.PICKUP_OR_INCAPABLE, "off the field too long")
+
+    def _penalise(self, sim, r: int, t: float, penalty: int, why: str) -> None:
+        self.penalties[r] = (penalty, t + self.config.removal_s)
+        self._fallen_since.pop(r, None)
+        self._off_since.pop(r, None)
+        self._sideline(sim, r)
+        self._event(t, "penalty", robot=r, team=self.team_of(r), player=r % self.config.players_per_team + 1,
+                    penalty=Penalty(penalty).name, why=why, seconds=self.config.removal_s)
+
+    def _sideline(self, sim, r: int) -> None:
+        """The referee's hand: the robot stands on the touch line of its own half, facing in."""
+        from robotstadium.stadium.simulation import Placement
+
+        team = self.team_of(r)
+        own_side = -1.0 if self.attacks(team) == "yellow" else 1.0
+        slot = r % self.config.players_per_team
+        x = own_side * (0.8 + 0.5 * slot)
+        y = -(self.config.field.half_width_m + 0.15)
+        sim.place_robot(r, Placement(x, y, math.pi / 2))
+
+    def _release_penalties(self, sim, t: float) -> None:
+        for r, (penalty, until) in list(self.penalties.items()):
+            if t >= until:
+                del self.penalties[r]
+                self._event(t, "unpenalised", robot=r, team=self.team_of(r))
+
+    def _end_half(self, sim, t: float) -> None:
+        if self.first_half:
+            self._event(t, "half_time", score=list(self.score))
+            self.first_half = False
+            self.played_s = 0.0
+            self.kick_off_team_index = 1
+            sim.place_ball(0.0, 0.0)
+            self._enter(GameState.READY, t)
+        else:
+            self._finish(t, "end of the second half")
+
+    def _finish(self, t: float, why: str) -> None:
+        self.finished = True
+        self._enter(GameState.FINISHED, t)
+        self._event(t, "finished", why=why, score=list(self.score))
+
+    # --- the network ---------------------------------------------------------------------------
+    def _read_returns(self, sim) -> None:
+        pass  # return packets are routed by the match's network (see match.route_datagrams)
+
+    def secs_remaining(self) -> int:
+        return int(max(0.0, self.config.half_s - self.played_s))
+
+    def packet(self, t: float) -> bytes:
+        sec_state, sec_team, until = self.secondary
+        if t >= until:
+            sec_state, sec_team = SecondaryState.NORMAL, 0
+        penalties = {(self.team_of(r), r % self.config.players_per_team + 1): (p, int(max(0, until_p - t)))
+                     for r, (p, until_p) in self.penalties.items()}
+        return self.builder.build(
+            self.state, first_half=self.first_half,
+            kick_off_team=self.setup.team_numbers[self.kick_off_team_index],
+            secondary_state=sec_state,
+            secondary_state_info=(self.setup.team_numbers[sec_team] if sec_state else 0, 0, 0, 0),
+            secs_remaining=self.secs_remaining(), scores=(self.score[0], self.score[1]), penalties=penalties,
+        )
+
+    def _send(self, sim, t: float) -> None:
+        if t + 1e-9 < self._next_packet_s:
+            return
+        self._next_packet_s = t + self.config.packet_interval_s
+        data = self.packet(t)
+        for r in range(sim.robot_count):
+            sim.deliver(r, data)

@@ -1,0 +1,101 @@
+"""The simulated referee's decisions on scripted ball positions, and its packets."""
+
+import numpy as np
+import pytest
+
+from robotstadium import nao
+from robotstadium.experiments import ball_rules
+from robotstadium.experiments.referee import Referee, RefereeConfig
+from robotstadium.field import DEFAULT_FIELD
+from robotstadium.gamecontroller.codec import decode_game_control_data
+from robotstadium.gamecontroller.constants import GameState, SecondaryState
+from robotstadium.motion.poses import STAND_POSE_RAD
+from robotstadium.representations import ActuatorCommand
+from robotstadium.stadium.simulation import Placement, Simulation, StadiumConfig
+
+STAND = ActuatorCommand(STAND_POSE_RAD.copy(), np.ones(nao.JOINT_COUNT), ())
+
+
+@pytest.fixture(scope="module")
+def sim():
+    return Simulation(StadiumConfig.for_robots(2))
+
+
+def _playing(sim, **kw):
+    sim.reset(0, [Placement(-1.0, 1.0, 0.0), Placement(1.0, -1.0, 3.14)])
+    ref = Referee(RefereeConfig(initial_s=0.05, ready_s=0.05, set_s=0.05, players_per_team=1, **kw))
+    for _ in range(20):
+        sim.step([STAND, STAND])
+        ref.tick(sim)
+    assert ref.state == GameState.PLAYING
+    return ref
+
+
+def _ticks(sim, ref, n=5):
+    for _ in range(n):
+        sim.step([STAND, STAND])
+        ref.tick(sim)
+
+
+def test_goal_when_the_whole_ball_is_in_the_goal(sim):
+    ref = _playing(sim)
+    sim.place_ball(3.0, 0.2)  # on the line: not yet
+    _ticks(sim, ref)
+    assert ref.score == [0, 0]
+    sim.place_ball(3.2, 0.2)
+    _ticks(sim, ref)
+    assert ref.score == [1, 0] and ref.state == GameState.READY
+    assert ref.kick_off_team_index == 1  # the team that conceded kicks off
+
+
+def test_out_over_a_touch_line_is_a_throw_in(sim):
+    ref = _playing(sim)
+    sim.place_ball(0.5, 2.2)
+    _ticks(sim, ref)
+    kinds = [e.kind for e in ref.events]
+    assert "throw_in" in kinds
+    b = sim.truth().ball
+    assert abs(b.y_m) < DEFAULT_FIELD.half_width_m and abs(b.y_m) > 1.5
+    packet = decode_game_control_data(ref.packet(sim.time_s))
+    assert packet.secondary_state == SecondaryState.THROW_IN
+
+
+def test_out_over_a_goal_line_beside_the_goal_is_a_goal_kick_or_corner(sim):
+    ref = _playing(sim)
+    sim.place_ball(3.2, 1.5)
+    _ticks(sim, ref)
+    assert ref.score == [0, 0]
+    assert any(e.kind in ("goal_kick", "corner_kick") for e in ref.events)
+    assert DEFAULT_FIELD.inside_field(sim.truth().ball.x_m, sim.truth().ball.y_m)
+
+
+def test_ball_rules_without_the_simulator():
+    f = DEFAULT_FIELD
+    assert ball_rules.goal_scored(f, 3.1, 0.0, 0.03) == "yellow"
+    assert ball_rules.goal_scored(f, -3.1, 0.3, 0.03) == "blue"
+    assert ball_rules.goal_scored(f, 3.1, 0.9, 0.03) is None  # beside the post
+    assert ball_rules.goal_scored(f, 3.1, 0.0, 1.2) is None  # over the crossbar
+    corner = ball_rules.ball_out(f, 0.0, 3.1, 1.5, 0.03, last_touch_attacks="blue")
+    assert corner.kind == "corner_kick"
+    goal_kick = ball_rules.ball_out(f, 0.0, 3.1, 1.5, 0.03, last_touch_attacks="yellow")
+    assert goal_kick.kind == "goal_kick"
+
+
+def test_packets_reach_every_robot_every_half_second(sim):
+    ref = _playing(sim)
+    received = 0
+    for _ in range(100):
+        frames = sim.step([STAND, STAND])
+        ref.tick(sim)
+        received += len(frames[1].received)
+    assert received == 2
+    assert decode_game_control_data(ref.packet(sim.time_s)).state == GameState.PLAYING
+
+
+def test_a_robot_off_the_field_too_long_is_removed_then_returns(sim):
+    ref = _playing(sim, off_field_after_s=0.2, removal_s=0.5)
+    sim.place_robot(0, Placement(0.0, 2.6, 0.0))
+    _ticks(sim, ref, 40)
+    assert any(e.kind == "penalty" and e.detail["robot"] == 0 for e in ref.events)
+    _ticks(sim, ref, 60)
+    assert any(e.kind == "unpenalised" for e in ref.events)
