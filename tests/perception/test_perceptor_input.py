@@ -63,3 +63,17 @@ def test_perceptor_uses_the_frame_image_and_the_default_table():
     pixels = np.zeros((120, 160, 3), np.uint8)
     p = perceptor(_frame({"CameraTop": CameraImage("CameraTop", pixels, 3.0, STAND_POSE_RAD)}))
     assert p is not None and p.time_s == 3.0 and p.camera == "CameraTop"
+
+
+def test_vision_is_the_default_provider_and_oracle_needs_one(tmp_path):
+    from robotstadium.perception.providers import PerceptionConfig, make_percept_provider
+
+    assert isinstance(make_percept_provider(), Perceptor)
+    with pytest.raises(ValueError, match="oracle"):
+        make_percept_provider(PerceptionConfig(provider="oracle"))
+    fake = lambda frame, camera="CameraTop": None  # noqa: E731
+    assert make_percept_provider(PerceptionConfig(provider="oracle"), oracle=fake) is fake
+    from robotstadium.perception.colour_table import ColourTableError
+
+    with pytest.raises(ColourTableError, match="missing.npz"):
+        make_percept_provider(PerceptionConfig(table_path=str(tmp_path / "missing.npz")))

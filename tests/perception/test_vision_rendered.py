@@ -99,3 +99,14 @@ def test_a_view_of_nothing_gives_empty_percepts(sim, table):
     # looking up at the backdrop from the centre, sideways: no goal, beacon or ball in view
     p = _posts(sim, table, 0.0, 0.0, 20.0, head_pitch_deg=-38.0)
     assert (p.posts, p.beacons, p.ball, p.goals) == ((), (), None, ())
+
+
+def test_oracle_provider_from_the_stadium_agrees_with_vision(sim, table):
+    from robotstadium.perception.providers import PerceptionConfig, make_percept_provider
+    from robotstadium.tools.oracle_percepts import SimulationOracle
+
+    frame, image = posed_frame(sim, 0.5, 0.0, 0.0)
+    oracle = make_percept_provider(PerceptionConfig(provider="oracle"), oracle=SimulationOracle(sim, seed=1))
+    seen = oracle(frame)
+    vision = perceive(image, frame, table)
+    assert {(p.colour, p.side) for p in seen.posts} == {(p.colour, p.side) for p in vision.posts}
