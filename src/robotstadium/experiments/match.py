@@ -1,0 +1,156 @@
+"""A refereed match: two teams of three (goalkeeper + two field players), cyan against magenta.
+
+The match owns the stadium, the referee and the network: GameController packets reach every robot
+through `Simulation.deliver`; what a robot sends (return packets, team messages) is routed here:
+team messages to its teammates, return packets to the referee. Results are written as they come:
+events.jsonl (every referee decision), score.json, video.mp4.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import time
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Callable
+
+import cv2
+
+from robotstadium.experiments.referee import Referee, RefereeConfig
+from robotstadium.gamecontroller.constants import RETURN_HEADER
+from robotstadium.gamecontroller.sender import MatchSetup
+from robotstadium.gamecontroller.team_message import TEAM_MESSAGE_HEADER
+from robotstadium.stadium.simulation import Placement, Simulation, StadiumConfig
+
+VIDEO_FPS = 5.0
+
+
+@dataclass(frozen=True)
+class MatchConfig:
+    half_s: float = 600.0
+    seed: int = 0
+    video: bool = True
+    out_dir: Path | None = None
+    camera_fps: float = 15.0  # per robot; 30 is the Nao's maximum
+    players_per_team: int = 3
+
+
+def start_placements(players_per_team: int) -> list[Placement]:
+    """Robots begin on the touch lines of their own halves, facing the field (as teams walk in)."""
+    out = []
+    for team in (0, 1):
+        side = -1.0 if team == 0 else 1.0
+        for k in range(players_per_team):
+            out.append(Placement(side * (0.6 + 0.8 * k), -1.85, math.pi / 2))
+    return out
+
+
+def route_datagrams(sim: Simulation, referee: Referee, players_per_team: int, counters: dict) -> None:
+    for robot, data in sim.take_sent():
+        head = data[:4]
+        if head == TEAM_MESSAGE_HEADER:
+            team = robot // players_per_team
+            for mate in range(team * players_per_team, (team + 1) * players_per_team):
+                if mate != robot:
+                    sim.deliver(mate, data)
+            counters["team_messages"] += 1
+            counters["team_bytes"] += len(data)
+        elif head == RETURN_HEADER:
+            referee.returns_received += 1
+            counters["returns"] += 1
+        else:
+            counters["dropped"] += 1
+
+
+def run_match(cfg: MatchConfig, on_tick: Callable[[float, list[int]], None] | None = None) -> dict:
+    from robotstadium.team_player import TeamPlayer, TeamPlayerConfig
+
+    if not (math.isfinite(cfg.half_s) and 1.0 <= cfg.half_s <= 3600):
+        raise ValueError(f"--half-s must be in [1, 3600], got {cfg.half_s}")
+    wall0 = time.perf_counter()
+    n = 2 * cfg.players_per_team
+    sim = Simulation(StadiumConfig.for_robots(n, camera_fps=cfg.camera_fps))
+    frames = sim.reset(cfg.seed, start_placements(cfg.players_per_team), ball_xy_m=(0.0, 0.0))
+    setup = MatchSetup(players_per_team=cfg.players_per_team)
+    referee = Referee(RefereeConfig(half_s=cfg.half_s, players_per_team=cfg.players_per_team), setup)
+    players = [TeamPlayer(TeamPlayerConfig(team_number=setup.team_numbers[r // cfg.players_per_team],
+                                           player_number=r % cfg.players_per_team + 1,
+                                           team_index=r // cfg.players_per_team))
+               for r in range(n)]
+    out = Path(cfg.out_dir) if cfg.out_dir else None
+    events_file = writer = None
+    if out:
+        out.mkdir(parents=True, exist_ok=True)
+        events_file = open(out / "events.jsonl", "w", buffering=1)
+        if cfg.video:
+            import imageio.v2 as imageio
+
+            writer = imageio.get_writer(out / "video.mp4", fps=VIDEO_FPS, codec="libx264", quality=6,
+                                        macro_block_size=16, ffmpeg_log_level="error")
+    counters = {"team_messages": 0, "team_bytes": 0, "returns": 0, "dropped": 0}
+    written_events = 0
+    next_frame_s = 0.0
+    completed = False
+    try:
+        while not referee.finished:
+            commands = [p.step(f) for p, f in zip(players, frames)]
+            frames = sim.step(commands)
+            referee.tick(sim)
+            route_datagrams(sim, referee, cfg.players_per_team, counters)
+            if events_file:
+                for e in referee.events[written_events:]:
+                    events_file.write(json.dumps(e.to_json()) + "\n")
+                    if e.kind in ("goal", "finished"):
+                        _write_score(out, referee, sim, wall0)
+            written_events = len(referee.events)
+            if writer is not None and sim.time_s + 1e-9 >= next_frame_s:
+                next_frame_s += 1.0 / VIDEO_FPS
+                writer.append_data(_frame(sim, referee, players))
+            if on_tick:
+                on_tick(sim.time_s, referee.score)
+        completed = True
+    finally:
+        if writer is not None:
+            writer.close()
+        if events_file:
+            events_file.close()
+        summary = _summary(referee, sim, wall0, n, completed, counters)
+        if out:
+            (out / "summary.json").write_text(json.dumps(summary, indent=2) + "\n")
+            _write_score(out, referee, sim, wall0)
+    return summary
+
+
+def _frame(sim, referee: Referee, players) -> "object":
+    img = sim.render_overview(640, 480)
+    state = ["INITIAL", "READY", "SET", "PLAYING", "FINISHED"][referee.state]
+    half = "1st" if referee.first_half else "2nd"
+    text = f"{half} half {state}  cyan {referee.score[0]} : {referee.score[1]} magenta  t={sim.time_s:6.1f}s"
+    cv2.putText(img, text, (10, 24), cv2.FONT_HERSHEY_SIMPLEX, 0.55, (0, 0, 0), 3, cv2.LINE_AA)
+    cv2.putText(img, text, (10, 24), cv2.FONT_HERSHEY_SIMPLEX, 0.55, (255, 255, 255), 1, cv2.LINE_AA)
+    return img
+
+
+def _write_score(out: Path, referee: Referee, sim, wall0: float) -> None:
+    (out / "score.json").write_text(json.dumps({"score": referee.score, "goals": referee.goals,
+                                                "sim_time_s": round(sim.time_s, 2)}) + "\n")
+
+
+def _summary(referee: Referee, sim, wall0: float, n: int, completed: bool, counters: dict) -> dict:
+    wall = time.perf_counter() - wall0
+    return {
+        "completed": completed and referee.finished,
+        "score": list(referee.score),
+        "goals": referee.goals,
+        "events": len(referee.events),
+        "penalties": sum(1 for e in referee.events if e.kind == "penalty"),
+        "set_pieces": sum(1 for e in referee.events if e.kind in ("throw_in", "goal_kick", "corner_kick")),
+        "sim_time_s": round(sim.time_s, 2),
+        "wall_time_s": round(wall, 2),
+        "rtf": round(sim.time_s / wall, 3) if wall > 0 else None,
+        "robots": n,
+        "team_messages": counters["team_messages"],
+        "team_message_bitrate_bps": round(8 * counters["team_bytes"] / max(sim.time_s, 1e-9), 1),
+        "return_packets": counters["returns"],
+    }
