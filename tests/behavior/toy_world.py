@@ -36,7 +36,7 @@ class ToyConfig:
     get_up_duration_s: float = 2.0
     ball_view_range_m: float = 5.0
     ball_deceleration_mps2: float = 0.6
-    body_radius_m: float = 0.1  # the ball is pushed out of this circle around the torso
+    body_radius_m: float = 0.12  # the ball cannot enter this circle around the torso
     pose_valid: bool = True  # False: the world model gives no pose, E2 must triangulate
 
 
@@ -68,6 +68,7 @@ class ToyWorld:
     fallen: str = "upright"
     kicks: list[KickRecord] = field(default_factory=list)
     goal: str | None = None
+    blocks: int = 0  # shots stopped by the robot's body
     ball_last_seen_s: float = -math.inf
     _tick: int = 0
     _request_id: int = -1
@@ -219,8 +220,11 @@ class ToyWorld:
             self.ball_velocity = (vx * slower, vy * slower)
         bx, by = field_to_robot(self.robot, *self.ball)
         d = math.hypot(bx, by)
-        if 1e-9 < d < self.config.body_radius_m:  # walked into: pushed out of the body's circle
+        if 1e-9 < d < self.config.body_radius_m:  # walked into, or shot at: stopped at the body's circle
             self.ball = robot_to_field(self.robot, bx / d * self.config.body_radius_m, by / d * self.config.body_radius_m)
+            if math.hypot(*self.ball_velocity) > 0.3:
+                self.blocks += 1
+            self.ball_velocity = (0.0, 0.0)
         half = self.field_map.half_length_m
         if self.goal is None and abs(self.ball[0]) > half and abs(self.ball[1]) < self.field_map.goal_inner_width_m / 2:
             self.goal = "yellow" if self.ball[0] > 0 else "blue"

@@ -15,21 +15,21 @@ from robotstadium.behavior.field_player_config import FieldPlayerConfig
 from robotstadium.behavior.field_player_guards import turn_done
 from robotstadium.behavior.geometry import (direction_rad, detour_waypoint, field_to_robot, kick_direction_rad,
                                             post_heading_correction_rad, wrap_rad)
-from robotstadium.behavior.situation import FieldPlayerMemory, Situation
+from robotstadium.behavior.situation import BehaviorMemory, Situation
 from robotstadium.behavior.walk_control import walk_velocities
 from robotstadium.field import FieldConfig
 from robotstadium.representations import HeadRequest, MotionRequest
 
-Action = Callable[[Situation, FieldPlayerMemory, FieldPlayerConfig, FieldConfig], MotionRequest]
+Action = Callable[[Situation, BehaviorMemory, FieldPlayerConfig, FieldConfig], MotionRequest]
 LEVEL_HEAD = HeadRequest(kind="fixed", yaw_rad=0.0, pitch_rad=0.0)
 
 
-def _start_sweep(s: Situation, m: FieldPlayerMemory, c: FieldPlayerConfig) -> None:
+def _start_sweep(s: Situation, m: BehaviorMemory, c: FieldPlayerConfig) -> None:
     m.start_phase("sweep", s.time_s)
     m.sweep_target, m.pass_started_s = c.sweep_positions_per_pass, s.time_s
 
 
-def enter(state: str, event: str | None, s: Situation, m: FieldPlayerMemory, c: FieldPlayerConfig,
+def enter(state: str, event: str | None, s: Situation, m: BehaviorMemory, c: FieldPlayerConfig,
           field: FieldConfig) -> None:
     if state == "E1" and event == "T1":
         m.attempts += 1
@@ -70,7 +70,7 @@ def enter(state: str, event: str | None, s: Situation, m: FieldPlayerMemory, c: 
         m.start_phase({"E4": "decide", "E8": "get_up"}[state], s.time_s)
 
 
-def _search(s: Situation, m: FieldPlayerMemory, c: FieldPlayerConfig, pitch_rad: float,
+def _search(s: Situation, m: BehaviorMemory, c: FieldPlayerConfig, pitch_rad: float,
             turn_head: HeadRequest) -> MotionRequest:
     if m.phase == "turn":
         if not turn_done(s, m, c):
@@ -145,11 +145,8 @@ def _look_for_first_post(s, m, c, field) -> MotionRequest | None:
     return MotionRequest("stand", head=HeadRequest(kind="fixed", yaw_rad=bearings[first]), request_id=m.request_id)
 
 
-def act_e6(s, m, c, field) -> MotionRequest:
-    if m.phase == "look_post":
-        looking = _look_for_first_post(s, m, c, field)
-        if looking is not None:
-            return looking
+def step_to_kick(s, m, c, field) -> MotionRequest:
+    """Turn and step until the ball sits in front of the kicking foot, on the kick line."""
     look = head.follow_ball(s, m, c)
     if s.ball_rel is None:
         return MotionRequest("stand", head=look, request_id=m.request_id)
@@ -171,11 +168,23 @@ def act_e6(s, m, c, field) -> MotionRequest:
     return MotionRequest("walk", vx, vy, vth, head=look, request_id=m.request_id)
 
 
-def act_e7(s, m, c, field) -> MotionRequest:
+def act_e6(s, m, c, field) -> MotionRequest:
+    if m.phase == "look_post":
+        looking = _look_for_first_post(s, m, c, field)
+        if looking is not None:
+            return looking
+    return step_to_kick(s, m, c, field)
+
+
+def kick_request(s, m, c) -> MotionRequest:
     if s.motion.request_id == m.request_id and s.motion.refused and s.phase_time_s > c.kick_retry_s:
-        m.start_phase("kick", s.time_s)  # refused (still stepping, say): ask again with a new id
+        m.start_phase(m.phase, s.time_s)  # refused (still stepping, say): ask again with a new id
     return MotionRequest("kick", kick_foot=m.kick_foot, kick_style=m.kick_style, head=head.follow_ball(s, m, c),
                          request_id=m.request_id)
+
+
+def act_e7(s, m, c, field) -> MotionRequest:
+    return kick_request(s, m, c)
 
 
 def act_e8(s, m, c, field) -> MotionRequest:

@@ -13,18 +13,18 @@ from typing import Callable
 from robotstadium.behavior import kick_plan
 from robotstadium.behavior.field_player_config import FieldPlayerConfig
 from robotstadium.behavior.fsm import CauseValue
-from robotstadium.behavior.situation import FieldPlayerMemory, Situation
+from robotstadium.behavior.situation import BehaviorMemory, Situation
 from robotstadium.field import FieldConfig
 
 Fired = tuple[str, dict[str, CauseValue]]
-Guard = Callable[[Situation, FieldPlayerMemory, FieldPlayerConfig, FieldConfig], "Fired | None"]
+Guard = Callable[[Situation, BehaviorMemory, FieldPlayerConfig, FieldConfig], "Fired | None"]
 
 
 def _deg(angle_rad: float) -> float:
     return round(math.degrees(angle_rad), 2)
 
 
-def _ball_cause(s: Situation) -> dict[str, CauseValue]:
+def ball_cause(s: Situation) -> dict[str, CauseValue]:
     if s.ball_rel is None:
         return {"ball_age_s": round(s.ball_age_s, 3)}
     x, y = s.ball_rel
@@ -32,7 +32,7 @@ def _ball_cause(s: Situation) -> dict[str, CauseValue]:
             "ball_age_s": round(s.ball_age_s, 3)}
 
 
-def pass_done(s: Situation, m: FieldPlayerMemory, c: FieldPlayerConfig) -> bool:
+def pass_done(s: Situation, m: BehaviorMemory, c: FieldPlayerConfig) -> bool:
     """The current head sweep pass is over (or reports no progress for too long)."""
     # The first ticks of a phase may still carry the previous sweep's index: wait for the reset.
     if s.time_s - m.pass_started_s < 0.2:
@@ -40,20 +40,40 @@ def pass_done(s: Situation, m: FieldPlayerMemory, c: FieldPlayerConfig) -> bool:
     return s.motion.sweep_index >= m.sweep_target or s.time_s - m.pass_started_s > c.sweep_pass_timeout_s
 
 
-def turn_done(s: Situation, m: FieldPlayerMemory, c: FieldPlayerConfig) -> bool:
+def turn_done(s: Situation, m: BehaviorMemory, c: FieldPlayerConfig) -> bool:
     return s.motion_finished(m.request_id) or s.phase_time_s > c.turn_timeout_s
 
 
-def fallen(s: Situation, m: FieldPlayerMemory, c: FieldPlayerConfig, field: FieldConfig) -> Fired | None:
-    """T12 from any state. In E8 only when the get-up has ended with the robot still down."""
+def fallen_cause(s: Situation, m: BehaviorMemory, c: FieldPlayerConfig, getting_up: bool) -> dict | None:
+    """The robot lies on the ground. While getting up, only once the get-up has ended with it still down."""
     if not s.fallen:
         return None
-    if s.state == "E8" and not (s.motion_finished(m.request_id) or s.time_in_state_s > c.get_up_timeout_s):
+    if getting_up and not (s.motion_finished(m.request_id) or s.time_in_state_s > c.get_up_timeout_s):
         return None
-    return "T12", {"fallen": s.motion.fallen}
+    return {"fallen": s.motion.fallen}
 
 
-def posts_classification(m: FieldPlayerMemory) -> str:
+def stood_up_cause(s: Situation, m: BehaviorMemory, c: FieldPlayerConfig) -> dict | None:
+    if s.motion.fallen != "upright":
+        return None
+    if s.motion_finished(m.request_id) and s.phase_time_s > 0.05:
+        return {"motion": s.motion.motion, "fallen": s.motion.fallen}
+    if s.time_in_state_s > c.get_up_timeout_s:
+        return {"motion": s.motion.motion, "fallen": s.motion.fallen, "timeout": True}
+    return None
+
+
+def ball_seen_in_state(s: Situation) -> bool:
+    return s.ball_rel is not None and s.ball_age_s <= s.time_in_state_s
+
+
+def fallen(s: Situation, m: BehaviorMemory, c: FieldPlayerConfig, field: FieldConfig) -> Fired | None:
+    """T12 from any state, E8 included."""
+    cause = fallen_cause(s, m, c, getting_up=s.state == "E8")
+    return ("T12", cause) if cause else None
+
+
+def posts_classification(m: BehaviorMemory) -> str:
     sides = set(m.posts)
     return {frozenset(): "none", frozenset({"left"}): "left_only", frozenset({"right"}): "right_only"}.get(
         frozenset(sides), "both")
@@ -82,8 +102,8 @@ def leave_e2(s, m, c, field) -> Fired | None:
 
 
 def leave_e3(s, m, c, field) -> Fired | None:
-    if s.ball_rel is not None and s.ball_age_s <= s.time_in_state_s:  # seen since entering E3
-        return "T5", _ball_cause(s)
+    if ball_seen_in_state(s):
+        return "T5", ball_cause(s)
     if m.phase == "sweep" and pass_done(s, m, c):
         return "T4", {"attempt": m.attempts, "sweep_index": s.motion.sweep_index}
     return None
@@ -92,11 +112,11 @@ def leave_e3(s, m, c, field) -> Fired | None:
 def leave_e4(s, m, c, field) -> Fired | None:
     if s.ball_rel is None:
         return None
-    return ("T7" if math.hypot(*s.ball_rel) < c.ball_close_m else "T6"), _ball_cause(s)
+    return ("T7" if math.hypot(*s.ball_rel) < c.ball_close_m else "T6"), ball_cause(s)
 
 
 def _lost(s: Situation, c: FieldPlayerConfig) -> Fired | None:
-    return ("T8", _ball_cause(s)) if s.ball_rel is None or s.ball_age_s > c.ball_lost_s else None
+    return ("T8", ball_cause(s)) if s.ball_rel is None or s.ball_age_s > c.ball_lost_s else None
 
 
 def leave_e5(s, m, c, field) -> Fired | None:
@@ -104,7 +124,7 @@ def leave_e5(s, m, c, field) -> Fired | None:
     if lost:
         return lost
     if math.hypot(*s.ball_rel) < c.ball_at_feet_m:
-        return "T9", _ball_cause(s)
+        return "T9", ball_cause(s)
     return None
 
 
@@ -112,19 +132,10 @@ def leave_e6(s, m, c, field) -> Fired | None:
     lost = _lost(s, c)
     if lost or m.phase != "approach":
         return lost
-    target = kick_plan.ball_target(m, c)
-    heading_error = kick_plan.heading_error_rad(s, m, c, field)
-    inside = (abs(s.ball_rel[0] - target[0]) < c.kick_tolerance_x_m
-              and abs(s.ball_rel[1] - target[1]) < c.kick_tolerance_y_m
-              and abs(heading_error) < c.kick_heading_tolerance_rad)
-    if not inside:
-        m.positioned_since_s = None
+    heading_error = kick_plan.positioned(s, m, c, field)
+    if heading_error is None:
         return None
-    if m.positioned_since_s is None:
-        m.positioned_since_s = s.time_s
-    if s.time_s - m.positioned_since_s < c.positioned_hold_s:
-        return None
-    return "T10", {**_ball_cause(s), "heading_error_deg": _deg(heading_error), "style": m.kick_style,
+    return "T10", {**ball_cause(s), "heading_error_deg": _deg(heading_error), "style": m.kick_style,
                    "post_correction_deg": _deg(m.heading_correction_rad)}
 
 
@@ -137,11 +148,8 @@ def leave_e7(s, m, c, field) -> Fired | None:
 
 
 def leave_e8(s, m, c, field) -> Fired | None:
-    if s.motion_finished(m.request_id) and s.motion.fallen == "upright" and s.phase_time_s > 0.05:
-        return "T13", {"motion": s.motion.motion, "fallen": s.motion.fallen}
-    if s.time_in_state_s > c.get_up_timeout_s and s.motion.fallen == "upright":
-        return "T13", {"motion": s.motion.motion, "fallen": s.motion.fallen, "timeout": True}
-    return None
+    cause = stood_up_cause(s, m, c)
+    return ("T13", cause) if cause else None
 
 
 GUARDS: dict[str, Guard] = {"E1": leave_e1, "E2": leave_e2, "E3": leave_e3, "E4": leave_e4,

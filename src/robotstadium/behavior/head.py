@@ -13,7 +13,7 @@ import math
 from robotstadium import nao
 from robotstadium.behavior.field_player_config import FieldPlayerConfig
 from robotstadium.behavior.geometry import Point
-from robotstadium.behavior.situation import FieldPlayerMemory, Situation
+from robotstadium.behavior.situation import BehaviorMemory, Situation
 from robotstadium.representations import HeadRequest
 
 #: camera height above the ground when standing with bent knees; a pointing aid only, the ball's
@@ -38,7 +38,7 @@ def ball_camera_for(distance_m: float, config: FieldPlayerConfig) -> str:
     return "CameraBottom" if distance_m < config.bottom_camera_below_m else "CameraTop"
 
 
-def follow_ball(s: Situation, m: FieldPlayerMemory, c: FieldPlayerConfig) -> HeadRequest:
+def follow_ball(s: Situation, m: BehaviorMemory, c: FieldPlayerConfig) -> HeadRequest:
     """Keep the ball in view; between camera frames repeat the last head request unchanged."""
     if not s.frame_arrived:
         return m.last_head

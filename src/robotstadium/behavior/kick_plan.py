@@ -12,7 +12,7 @@ import math
 
 from robotstadium.behavior.field_player_config import FieldPlayerConfig
 from robotstadium.behavior.geometry import Point, kick_direction_rad, kick_stance, wrap_rad
-from robotstadium.behavior.situation import FieldPlayerMemory, Situation
+from robotstadium.behavior.situation import BehaviorMemory, Situation
 from robotstadium.field import FieldConfig
 from robotstadium.representations import RobotPose
 
@@ -35,7 +35,7 @@ def choose_foot(style: str, side_sign: float, ball_rel: Point | None) -> str:
     return "left" if ball_rel is not None and ball_rel[1] > 0 else "right"
 
 
-def ball_target(m: FieldPlayerMemory, c: FieldPlayerConfig) -> Point:
+def ball_target(m: BehaviorMemory, c: FieldPlayerConfig) -> Point:
     """Where the ball must be, robot frame, for the planned kick."""
     if m.kick_style == "side":
         return (c.side_kick_ball_ahead_m, m.kick_side_sign * c.side_kick_ball_y_m)
@@ -43,12 +43,12 @@ def ball_target(m: FieldPlayerMemory, c: FieldPlayerConfig) -> Point:
     return (c.kick_ball_ahead_m, sign * c.kick_foot_offset_y_m)
 
 
-def heading_offset_rad(m: FieldPlayerMemory) -> float:
+def heading_offset_rad(m: BehaviorMemory) -> float:
     """Robot heading minus kick direction at the stance."""
     return -m.kick_side_sign * math.pi / 2 if m.kick_style == "side" else 0.0
 
 
-def stance(s: Situation, m: FieldPlayerMemory, c: FieldPlayerConfig, field: FieldConfig) -> RobotPose | None:
+def stance(s: Situation, m: BehaviorMemory, c: FieldPlayerConfig, field: FieldConfig) -> RobotPose | None:
     """The field pose to stand at for the planned kick, None without a pose or a ball."""
     if s.pose is None or s.ball_field is None:
         return None
@@ -56,9 +56,26 @@ def stance(s: Situation, m: FieldPlayerMemory, c: FieldPlayerConfig, field: Fiel
     return kick_stance(s.ball_field, direction, ball_target(m, c), heading_offset_rad(m))
 
 
-def heading_error_rad(s: Situation, m: FieldPlayerMemory, c: FieldPlayerConfig, field: FieldConfig) -> float:
+def heading_error_rad(s: Situation, m: BehaviorMemory, c: FieldPlayerConfig, field: FieldConfig) -> float:
     """How far the robot must still turn (CCW +) to face the stance heading; 0 without a pose."""
     target = stance(s, m, c, field)
     if target is None or s.pose is None:
         return 0.0
     return wrap_rad(target.theta_rad - s.pose.theta_rad)
+
+
+def positioned(s: Situation, m: BehaviorMemory, c: FieldPlayerConfig, field: FieldConfig) -> float | None:
+    """The heading error once the ball has sat inside the kick tolerances for the hold time."""
+    if s.ball_rel is None:
+        return None
+    target = ball_target(m, c)
+    error = heading_error_rad(s, m, c, field)
+    inside = (abs(s.ball_rel[0] - target[0]) < c.kick_tolerance_x_m
+              and abs(s.ball_rel[1] - target[1]) < c.kick_tolerance_y_m
+              and abs(error) < c.kick_heading_tolerance_rad)
+    if not inside:
+        m.positioned_since_s = None
+        return None
+    if m.positioned_since_s is None:
+        m.positioned_since_s = s.time_s
+    return error if s.time_s - m.positioned_since_s >= c.positioned_hold_s else None

@@ -18,8 +18,8 @@ from robotstadium.representations import (BallPercept, GoalPostPercept, HeadRequ
 
 
 @dataclass
-class FieldPlayerMemory:
-    """What the behavior carries from tick to tick: the one mutable object, owned by the behavior."""
+class BehaviorMemory:
+    """What a behavior carries from tick to tick: the one mutable object, owned by the behavior."""
 
     posts: dict[str, RememberedPost] = field(default_factory=dict)
     located: RobotPose | None = None  # E2's fix ...
@@ -65,6 +65,7 @@ class Situation:
     ball_rel: Point | None  # robot frame
     ball_field: Point | None
     ball_age_s: float  # since the ball was last seen, inf if never
+    ball_velocity_mps: tuple[float, float]  # field frame, from the ball filter; (0, 0) without one
     ball_percept: BallPercept | None  # seen in this tick's frame
     ball_camera: str | None
     frame_arrived: bool
@@ -79,7 +80,7 @@ class Situation:
         return self.motion.request_id == request_id and self.motion.done
 
 
-def _remember_posts(inputs: BehaviorInputs, memory: FieldPlayerMemory, config: FieldPlayerConfig) -> None:
+def _remember_posts(inputs: BehaviorInputs, memory: BehaviorMemory, config: FieldPlayerConfig) -> None:
     now = inputs.time_s
     for side in [s for s, p in memory.posts.items() if now - p.time_s > config.post_memory_s]:
         del memory.posts[side]
@@ -105,7 +106,7 @@ def _remember_posts(inputs: BehaviorInputs, memory: FieldPlayerMemory, config: F
                                             p.head_pitch_rad, odometry, now)
 
 
-def _own_pose(inputs: BehaviorInputs, memory: FieldPlayerMemory) -> RobotPose | None:
+def _own_pose(inputs: BehaviorInputs, memory: BehaviorMemory) -> RobotPose | None:
     if inputs.pose.valid:
         pose = inputs.pose
     elif memory.located is not None:
@@ -118,7 +119,7 @@ def _own_pose(inputs: BehaviorInputs, memory: FieldPlayerMemory) -> RobotPose | 
     return pose
 
 
-def observe(inputs: BehaviorInputs, memory: FieldPlayerMemory, state: str, entered_at_s: float,
+def observe(inputs: BehaviorInputs, memory: BehaviorMemory, state: str, entered_at_s: float,
             config: FieldPlayerConfig) -> Situation:
     _remember_posts(inputs, memory, config)
     odometry = inputs.motion.odometry
@@ -150,6 +151,7 @@ def observe(inputs: BehaviorInputs, memory: FieldPlayerMemory, state: str, enter
         phase_time_s=inputs.time_s - memory.phase_started_s, motion=inputs.motion,
         attack_colour=inputs.attack_colour, pose=pose, ball_rel=ball_rel, ball_field=ball_field,
         ball_age_s=inputs.time_s - last_seen, ball_percept=percept,
+        ball_velocity_mps=(estimate.vx_mps, estimate.vy_mps) if estimate.valid else (0.0, 0.0),
         ball_camera=inputs.percepts.camera if percept is not None else None,
         frame_arrived=inputs.percepts is not None,
         frame_time_s=inputs.percepts.time_s if inputs.percepts is not None else None, posts_seen=posts,

@@ -1,0 +1,84 @@
+"""The goalkeeper's thresholds, and the geometry of its goal area (pure functions of the map)."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+from robotstadium.behavior.field_player_config import FieldPlayerConfig
+from robotstadium.behavior.geometry import Point, goal_centre
+from robotstadium.field import FieldConfig, GoalColour
+
+
+@dataclass(frozen=True)
+class GoalkeeperConfig:
+    guard_radius_m: float = 0.40  # stand this far from the goal centre, towards the ball *(choice)*
+    line_margin_m: float = 0.10  # keep this far inside the goal area's edges
+    position_deadband_m: float = 0.05  # nearer the guard spot than this: stand still
+    face_ball_deadband_rad: float = math.radians(10.0)
+    shot_speed_mps: float = 0.35  # slower than this towards the goal: not a shot
+    shot_horizon_s: float = 3.0  # a shot crossing the goal line later than this is not urgent
+    shot_margin_m: float = 0.25  # a shot this far outside a post still counts
+    ball_deceleration_mps2: float = 0.6  # SPEC 4a: the ball's rolling deceleration on the carpet
+    block_vy_mps: float = 0.10  # side-steps as fast as the walk allows (the motion clamps)
+    block_timeout_s: float = 3.0
+    stopped_speed_mps: float = 0.12  # slower than this: the shot is over
+    area_entry_margin_m: float = 0.10  # the ball this far outside the area counts as inside
+    area_exit_margin_m: float = 0.40  # cleared when it is this far outside
+    ball_lost_s: float = 4.0
+    #: without a world-model pose the keeper assumes it started on its guard spot, facing the field
+    assume_start_on_guard_spot: bool = True
+    #: sweeps, head tracking, kick stance and walk gains are the field player's
+    common: FieldPlayerConfig = field(default_factory=FieldPlayerConfig)
+
+
+DEFAULT_GOALKEEPER = GoalkeeperConfig()
+
+
+def own_colour(attack_colour: GoalColour) -> GoalColour:
+    return "blue" if attack_colour == "yellow" else "yellow"
+
+
+def field_sign(own: GoalColour) -> float:
+    """+1 when the keeper's goal is at -x (it faces +x), -1 when at +x."""
+    return 1.0 if own == "blue" else -1.0
+
+
+def in_goal_area(point: Point, field: FieldConfig, own: GoalColour, margin_m: float) -> bool:
+    gx = field.goal_x_m(own)
+    depth = (point[0] - gx) * field_sign(own)  # metres in front of the goal line
+    return -margin_m <= depth <= field.goal_area_depth_m + margin_m and \
+        abs(point[1]) <= field.goal_area_width_m / 2 + margin_m
+
+
+def guard_spot(ball: Point | None, field: FieldConfig, own: GoalColour, c: GoalkeeperConfig) -> Point:
+    """On the line from the goal centre to the ball, inside the goal area."""
+    gx, gy = goal_centre(field, own)
+    sign = field_sign(own)
+    line_x = field.goal_x_m(own)
+    if ball is None:
+        return (line_x + sign * c.guard_radius_m, 0.0)
+    dx, dy = ball[0] - gx, ball[1] - gy
+    norm = math.hypot(dx, dy)
+    if norm < 1e-6 or dx * sign <= 0:  # ball level with or behind the goal: guard the near post
+        dx, dy, norm = sign, math.copysign(1.0, ball[1] - gy), math.sqrt(2.0)
+    x, y = gx + dx / norm * c.guard_radius_m, gy + dy / norm * c.guard_radius_m
+    near, far = line_x + sign * c.line_margin_m, line_x + sign * (field.goal_area_depth_m - c.line_margin_m)
+    x = min(max(x, min(near, far)), max(near, far))
+    y_max = field.post_centre_y_m
+    return (x, min(max(y, -y_max), y_max))
+
+
+def predict_crossing(ball: Point, velocity: tuple[float, float], line_x_m: float,
+                     c: GoalkeeperConfig) -> tuple[float, float] | None:
+    """Where (y) and when (s) a rolling ball crosses the line x = line_x_m; None if it will not."""
+    vx, vy = velocity
+    if abs(vx) < 1e-6 or (line_x_m - ball[0]) * vx <= 0:
+        return None
+    time_s = (line_x_m - ball[0]) / vx
+    speed = math.hypot(vx, vy)
+    # It stops after speed^2 / 2a: a ball that stops before the line is no shot.
+    travel = speed * time_s
+    if travel > speed * speed / (2.0 * c.ball_deceleration_mps2):
+        return None
+    return ball[1] + vy * time_s, time_s
