@@ -8,7 +8,7 @@ a goal from the field side, where the attacker's left post is the one further le
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Literal
 
 from robotstadium.field import DEFAULT_FIELD, FieldConfig
@@ -48,6 +48,20 @@ def post_head_angles(percepts: Percepts, post: GoalPostPercept) -> tuple[float, 
     return percepts.head_yaw_rad, percepts.head_pitch_rad
 
 
+def frame_posts(percepts: Percepts) -> tuple[GoalPostPercept, ...]:
+    """Every post of a frame: its posts, plus those only given inside a whole-goal percept; a
+    post whose goal was seen whole takes its side from its place in the goal."""
+    posts = list(percepts.posts)
+    for goal in percepts.goals:
+        for role, post in (("left", goal.left), ("right", goal.right)):
+            sided = replace(post, side=role) if post.side == "unknown" else post
+            if post in posts:
+                posts[posts.index(post)] = sided
+            else:
+                posts.append(sided)
+    return tuple(posts)
+
+
 def resolved_sides(posts: tuple[GoalPostPercept, ...]) -> list[str]:
     """Each post's side, unknown ones resolved by order when two of one colour are seen."""
     sides = [p.side for p in posts]
@@ -70,7 +84,8 @@ def sightings_from_percepts(percepts: Percepts, field: FieldConfig = DEFAULT_FIE
     """Unambiguous landmark sightings in one frame (posts of unknown side that stay unknown skipped)."""
     marks = field_landmarks(field)
     out: list[LandmarkSighting] = []
-    for post, side in zip(percepts.posts, resolved_sides(percepts.posts)):
+    posts = frame_posts(percepts)
+    for post, side in zip(posts, resolved_sides(posts)):
         if side not in ("left", "right"):
             continue
         mark = marks[f"{post.colour}_{side}"]

@@ -94,7 +94,7 @@ def carry_sighting(sighting: LandmarkSighting, odometry_then: Odometry, odometry
     )
 
 
-def _arc_candidates(a: LandmarkSighting, b: LandmarkSighting, samples: int) -> np.ndarray:
+def arc_viewpoints(a: LandmarkSighting, b: LandmarkSighting, samples: int) -> np.ndarray:
     """Points P (k, 2) where the angle from landmark a to landmark b equals the measured one."""
     delta = float(wrap_rad(b.bearing_rad - a.bearing_rad))
     la, lb = np.array([a.x_m, a.y_m]), np.array([b.x_m, b.y_m])
@@ -131,8 +131,11 @@ def _residuals(params: np.ndarray, sightings: Sequence[LandmarkSighting], config
     return np.concatenate(cols, axis=1)
 
 
-def _poses_on_arc(points: np.ndarray, a: LandmarkSighting, b: LandmarkSighting) -> np.ndarray:
-    """Robot poses (k, 3) for viewpoints on the arc: heading from both bearings, origin behind."""
+def arc_poses(points: np.ndarray, a: LandmarkSighting, b: LandmarkSighting) -> np.ndarray:
+    """Robot poses (k, 3) for viewpoints on the arc: heading from both bearings, origin behind.
+
+    The whole one-parameter family two bearings allow: what a filter injects when it is lost.
+    """
     angles = [np.arctan2(s.y_m - points[:, 1], s.x_m - points[:, 0]) - s.bearing_rad for s in (a, b)]
     th = np.arctan2(np.sin(angles[0]) + np.sin(angles[1]), np.cos(angles[0]) + np.cos(angles[1]))
     vx = (a.viewpoint_xy_m[0] + b.viewpoint_xy_m[0]) / 2
@@ -202,12 +205,12 @@ def triangulate(
     pairs = [(i, j) for i in range(len(sightings)) for j in range(i + 1, len(sightings))]
     pairs.sort(key=lambda ij: -abs(math.sin(float(wrap_rad(sightings[ij[1]].bearing_rad - sightings[ij[0]].bearing_rad)) / 2)))
     for i, j in pairs:
-        points = _arc_candidates(sightings[i], sightings[j], config.arc_samples)
+        points = arc_viewpoints(sightings[i], sightings[j], config.arc_samples)
         if len(points):
             break
     else:
         return None
-    poses = _poses_on_arc(points, sightings[i], sightings[j])
+    poses = arc_poses(points, sightings[i], sightings[j])
     inside = (np.abs(poses[:, 0]) <= field.carpet_length_m / 2) & (np.abs(poses[:, 1]) <= field.carpet_width_m / 2)
     if inside.any():
         poses = poses[inside]

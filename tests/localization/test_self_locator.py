@@ -1,0 +1,87 @@
+"""The particle filter: converges from a wrong start, recovers after a kidnap, survives a fall."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from robotstadium.localization.self_locator import SelfLocator
+from robotstadium.representations import GoalPercept, GoalPostPercept, Odometry, Percepts, RobotPose
+
+from walk_scenario import compose, pose_error, walk
+
+
+def _run(locator, ticks, kidnap_at_s=None, kidnap_to=None):
+    errors = []
+    for tick in ticks:
+        pose = locator.update(tick.odometry, tick.percepts)
+        errors.append((tick.time_s, *pose_error(pose, tick.truth), pose.valid))
+    return np.array(errors)
+
+
+@pytest.mark.parametrize("seed", [0, 1])
+def test_converges_from_a_wrong_start_along_a_path(seed):
+    # told it is on the other half, facing the other way: the goal colours must undo that
+    locator = SelfLocator(seed=seed, initial_pose=RobotPose(1.0, 0.5, 0.3 + math.pi, 0.3, 0.3, True))
+    errors = _run(locator, walk(seed, duration_s=20.0, start=(-1.0, -0.5, 0.3), percept_every=2, dt_s=0.02))
+    late = errors[errors[:, 0] >= 10.0]
+    assert np.median(late[:, 1]) < 0.12
+    assert np.median(late[:, 2]) < math.radians(5)
+    assert late[:, 3].mean() > 0.9  # and it says it is localised
+    assert errors[0, 1] > 1.5  # it really started wrong
+
+
+def test_converges_from_no_knowledge():
+    locator = SelfLocator(seed=4)
+    assert not locator.pose.valid
+    errors = _run(locator, walk(4, duration_s=15.0, start=(0.5, 1.0, -0.8), percept_every=2, dt_s=0.02))
+    late = errors[errors[:, 0] >= 8.0]
+    assert np.median(late[:, 1]) < 0.15
+
+
+def test_recovers_after_a_kidnap():
+    seed = 2
+    locator = SelfLocator(seed=seed)
+    first = _run(locator, walk(seed, duration_s=10.0, start=(-1.5, 0.5, 0.0), percept_every=2, dt_s=0.02))
+    assert np.median(first[first[:, 0] > 6.0][:, 1]) < 0.15
+    # picked up and put down 2.5 m away, turned; the odometry goes on as if nothing happened
+    last_odometry = list(walk(seed, duration_s=10.0, start=(-1.5, 0.5, 0.0), percept_every=2, dt_s=0.02))[-1].odometry
+    after = []
+    for tick in walk(seed + 10, duration_s=15.0, start=(1.0, -0.8, 2.0), percept_every=2, dt_s=0.02):
+        odo = compose(last_odometry, tick.odometry)
+        pose = locator.update(odo, tick.percepts)
+        after.append((tick.time_s, *pose_error(pose, tick.truth)))
+    after = np.array(after)
+    assert after[0, 1] > 1.5
+    assert np.median(after[after[:, 0] > 8.0][:, 1]) < 0.15
+    assert locator.injected_total > 0
+
+
+def test_a_fall_spreads_the_heading():
+    locator = SelfLocator(seed=1, initial_pose=RobotPose(0.0, 0.0, 0.0, 0.02, 0.02, True))
+    before = locator.pose.std_theta_rad
+    locator.update(Odometry(), (), fallen="fallen_front")
+    locator.update(Odometry(), (), fallen="upright")
+    assert locator.pose.std_theta_rad > 5 * before
+
+
+def test_whole_goal_percept_names_the_sides():
+    left = GoalPostPercept("yellow", "unknown", 0.3, 40.0)
+    right = GoalPostPercept("yellow", "unknown", -0.3, 120.0)
+    frame = Percepts(0.0, "CameraTop", posts=(), goals=(GoalPercept("yellow", left, right),))
+    locator = SelfLocator(seed=0, initial_pose=RobotPose(0.0, 0.0, 0.0, 1.0, 0.5, True))
+    for k in range(30):
+        locator.update(Odometry(), (frame,))
+    # on the yellow goal's axis, facing it: the apex of the arc where the posts are 0.6 rad apart
+    expected_x = 3.05 - 0.8 / math.tan(0.3)
+    assert locator.pose.y_m == pytest.approx(0.0, abs=0.3)
+    assert locator.pose.theta_rad == pytest.approx(0.0, abs=0.15)
+    assert locator.pose.x_m == pytest.approx(expected_x, abs=0.6)
+
+
+def test_empty_frames_and_no_odometry_are_harmless():
+    locator = SelfLocator(seed=3, initial_pose=RobotPose(1.0, 1.0, 1.0, 0.05, 0.05, True))
+    pose = locator.update(None, (Percepts(0.0, "CameraTop"),))
+    assert pose.x_m == pytest.approx(1.0, abs=0.1) and pose.valid
