@@ -44,15 +44,12 @@ class GameControllerClient:
             self._socket.close()
             raise
         self._socket.setblocking(False)
+        self.port = int(self._socket.getsockname()[1])  # the real one when bound to port 0
         self.decoder: PacketDecoder[GameControlData] = PacketDecoder(decode_game_control_data)
         self.received = 0
         self.foreign = 0
         self.returns_sent = 0
         self.last_sender: tuple[str, int] | None = None
-
-    @property
-    def port(self) -> int:
-        return int(self._socket.getsockname()[1])
 
     def poll_datagrams(self) -> list[tuple[bytes, tuple[str, int]]]:
         """Every datagram waiting, undecoded, with its sender address."""

@@ -156,8 +156,7 @@ def _team_dict(team: TeamInfo) -> dict[str, object]:
         "penalty_shot": team.penalty_shot,
         "single_shots": team.single_shots,
         "coach_sequence": team.coach_sequence,
-        # shorter messages are padded with zero bytes, as the C struct's char array would be
-        "coach_message": team.coach_message.ljust(HL_COACH_MESSAGE_BYTES, b"\0"),
+        "coach_message": team.coach_message,  # TeamInfo keeps it zero-padded to 253 bytes
         "coach": _robot_dict(team.coach),
         "players": [_robot_dict(p) for p in team.players],
     }

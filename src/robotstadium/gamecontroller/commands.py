@@ -10,7 +10,12 @@ import typer
 
 from robotstadium.gamecontroller.client import ClientConfig, GameControllerClient
 from robotstadium.gamecontroller.codec import PacketError
-from robotstadium.gamecontroller.constants import GAMECONTROLLER_DATA_PORT, GameState, ReturnMessage
+from robotstadium.gamecontroller.constants import (
+    GAMECONTROLLER_DATA_PORT,
+    GAMECONTROLLER_RETURN_PORT,
+    GameState,
+    ReturnMessage,
+)
 from robotstadium.gamecontroller.json_view import decode_any_packet, game_control_data_json, packet_json
 from robotstadium.gamecontroller.sender import MatchSetup, PacketBuilder
 
@@ -58,6 +63,7 @@ def listen(
     timeout_s: float = typer.Option(5.0, "--timeout", help="stop after this many seconds"),
     team: int = typer.Option(-1, "--team", help="only packets for this team number (-1: any)"),
     player: int = typer.Option(0, "--player", help="answer ALIVE as this player (needs --team)"),
+    return_port: int = typer.Option(GAMECONTROLLER_RETURN_PORT, "--return-port", help="port the answers go to"),
     as_json: bool = typer.Option(False, "--json", help="print a JSON summary as the last line"),
 ) -> None:
     """Receive GameController packets and print them."""
@@ -65,16 +71,18 @@ def listen(
         _fail(f"--count must be at least 1, got {count}")
     if timeout_s <= 0:
         _fail(f"--timeout must be positive, got {timeout_s}")
-    if not 0 <= port <= 65535:
-        _fail(f"--port must be 0..65535, got {port}")
+    for name, value in (("--port", port), ("--return-port", return_port)):
+        if not 0 <= value <= 65535:
+            _fail(f"{name} must be 0..65535, got {value}")
     if player and team < 0:
         _fail("--player needs --team")
-    config = ClientConfig(team_number=None if team < 0 else team, bind_address=bind, port=port)
+    config = ClientConfig(team_number=None if team < 0 else team, bind_address=bind, port=port, return_port=return_port)
     try:
         client = GameControllerClient(config)
     except (OSError, OverflowError) as exc:
         _fail(f"cannot listen on {bind}:{port}: {exc}")
     packets = []
+    bound_port = client.port
     deadline = time.monotonic() + timeout_s
     with client:
         while len(packets) < count and time.monotonic() < deadline:
@@ -87,7 +95,7 @@ def listen(
             time.sleep(0.01)  # non-blocking socket: poll at 100 Hz, like the player
     summary = {
         "bind": bind,
-        "port": client.port,
+        "port": bound_port,
         "received": client.received,
         "accepted": len(packets),
         "foreign": client.foreign,

@@ -73,6 +73,8 @@ class TeamInfo:
             raise ValueError(f"a team has exactly {HL_MAX_PLAYERS} player slots, got {len(self.players)}")
         if len(self.coach_message) > HL_COACH_MESSAGE_BYTES:
             raise ValueError(f"coach message longer than {HL_COACH_MESSAGE_BYTES} bytes")
+        # stored as on the wire (zero-padded), so a packet equals its decoded copy
+        object.__setattr__(self, "coach_message", bytes(self.coach_message).ljust(HL_COACH_MESSAGE_BYTES, b"\0"))
 
     def player(self, number: int) -> RobotInfo:
         """Player by its 1-based number, as on the jersey."""

@@ -48,9 +48,9 @@ class MatchSetup:
 class PacketBuilder:
     """Makes one packet per call from the referee's values; the packet number counts up mod 256."""
 
-    def __init__(self, setup: MatchSetup = MatchSetup()) -> None:
+    def __init__(self, setup: MatchSetup = MatchSetup(), packet_number: int = 0) -> None:
         self.setup = setup
-        self._packet_number = 0
+        self._packet_number = packet_number % 256
 
     def game_control_data(
         self,

@@ -27,6 +27,7 @@ TEAM_MESSAGE_SIZE_BYTES = 24
 #: coordinates beyond this are not on any field this project knows: the message is corrupt
 MAX_ABS_COORDINATE_M = 10.0
 U16_MAX = 65535
+_THETA_MAX = round(math.pi * 1e4)  # headings are sent in 1e-4 rad, within +-pi
 
 
 class RoleIntent(IntEnum):
@@ -92,7 +93,9 @@ def encode_team_message(message: TeamMessage) -> bytes:
     for name in ("pose_x_m", "pose_y_m", "pose_theta_rad", "ball_x_m", "ball_y_m"):
         if not math.isfinite(getattr(message, name)):
             raise ValueError(f"{name} must be finite, got {getattr(message, name)}")
-    theta = math.remainder(message.pose_theta_rad, 2.0 * math.pi)  # into [-pi, pi]: fits i16 at 1e-4
+    theta = message.pose_theta_rad
+    if abs(theta) > math.pi + 5e-5:  # beyond +-pi by more than the resolution: wrap into [-pi, pi]
+        theta = math.remainder(theta, 2.0 * math.pi)
     flags = (_FALLEN if message.fallen else 0) | (_POSE_VALID if message.pose_valid else 0)
     flags |= _BALL_VALID if message.ball_valid else 0
     values = {
@@ -103,7 +106,7 @@ def encode_team_message(message: TeamMessage) -> bytes:
         "flags": flags,
         "pose_x_mm": _mm(message.pose_x_m),
         "pose_y_mm": _mm(message.pose_y_m),
-        "pose_theta_1e4rad": max(-32767, min(32767, round(theta * 1e4))),
+        "pose_theta_1e4rad": max(-_THETA_MAX, min(_THETA_MAX, round(theta * 1e4))),
         "ball_x_mm": _mm(message.ball_x_m),
         "ball_y_mm": _mm(message.ball_y_m),
         "ball_age_ms": _ms(message.ball_age_s),
@@ -124,7 +127,7 @@ def decode_team_message(data: bytes) -> TeamMessage:
         raise PacketError("bad_value", f"unknown role {c.role}")
     if not 1 <= c.player <= HL_MAX_PLAYERS:
         raise PacketError("bad_value", f"player number {c.player}")
-    if abs(c.pose_theta_1e4rad) > round(math.pi * 1e4):
+    if abs(c.pose_theta_1e4rad) > _THETA_MAX:
         raise PacketError("bad_value", f"heading {c.pose_theta_1e4rad * 1e-4:.4f} rad beyond pi")
     coords_mm = (c.pose_x_mm, c.pose_y_mm, c.ball_x_mm, c.ball_y_mm)
     if any(abs(v) > MAX_ABS_COORDINATE_M * 1000 for v in coords_mm):
