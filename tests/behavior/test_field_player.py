@@ -131,3 +131,20 @@ def test_side_kick_when_the_goal_is_ninety_degrees_off():
     kick = world.kicks[0]
     assert kick.style == "side" and kick.foot == "right" and kick.hit
     _assert_kicks_toward_goal(world)
+
+
+def test_a_player_without_the_bottom_camera_falls_back_to_the_top_one():
+    world = ToyWorld(RobotPose(-1.0, 0.0, 0.0), (0.5, 0.3), ToyConfig(cameras=("CameraTop",)))
+    behavior = FieldPlayerBehavior()
+    run(world, behavior, lambda w, b: w.goal is not None, max_time_s=60.0)
+    assert behavior.memory.bottom_camera_ok is False
+    assert world.goal == "yellow"
+
+
+def test_kick_correction_from_the_first_post_is_forgotten_after_the_kick():
+    world = ToyWorld(RobotPose(-1.0, 0.0, 0.0), (0.5, 0.3))
+    behavior = FieldPlayerBehavior()
+    run(world, behavior, lambda w, b: b.counts["T11"] > 0, max_time_s=60.0)
+    t10 = next(r for r in behavior.log if r.event == "T10")
+    assert abs(t10.cause["post_correction_deg"]) < 3.0  # the oracle pose is right: little to correct
+    assert behavior.state == "E1" and behavior.memory.heading_correction_rad == 0.0

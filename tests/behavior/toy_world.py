@@ -38,6 +38,7 @@ class ToyConfig:
     ball_deceleration_mps2: float = 0.6
     body_radius_m: float = 0.12  # the ball cannot enter this circle around the torso
     pose_valid: bool = True  # False: the world model gives no pose, E2 must triangulate
+    cameras: tuple[str, ...] = ("CameraTop", "CameraBottom")  # what the "player" delivers
 
 
 @dataclass
@@ -146,7 +147,7 @@ class ToyWorld:
         self._odometry = Odometry(ox, oy, o.theta_rad + dtheta)
 
     def _head(self, request: HeadRequest) -> None:
-        self.camera = request.camera
+        self.camera = request.camera if request.camera in self.config.cameras else self.config.cameras[0]
         if request.kind != self._head_kind:
             self._head_kind = request.kind
             if request.kind == "sweep":

@@ -31,6 +31,8 @@ def _start_sweep(s: Situation, m: BehaviorMemory, c: FieldPlayerConfig) -> None:
 
 def enter(state: str, event: str | None, s: Situation, m: BehaviorMemory, c: FieldPlayerConfig,
           field: FieldConfig) -> None:
+    if state not in ("E6", "E7"):
+        m.heading_correction_rad = 0.0  # the first post's correction holds for one kick only
     if state == "E1" and event == "T1":
         m.attempts += 1
         # Turn towards the post not yet seen: with only the left post the goal extends right.

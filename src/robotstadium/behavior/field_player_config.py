@@ -42,6 +42,10 @@ class FieldPlayerConfig:
     replan_distance_m: float = 0.15  # the ball moved this far from the plan: replan
     replan_arrived_m: float = 0.05  # the plan's end reached without T9: replan from the ball now
     bottom_camera_below_m: float = 0.7  # track the ball with the bottom camera nearer than this
+    camera_switch_timeout_s: float = 1.0  # asked for the bottom camera this long in vain: top only
+    #: near the feet the ball is hardest to see (below the top camera's view): lost only later
+    ball_near_feet_m: float = 0.5
+    ball_lost_near_feet_s: float = 6.0
     image_width_px: int = nao.CAMERA_WIDTH_PX
     image_height_px: int = nao.CAMERA_HEIGHT_PX
     # --- approach and kick stance (E5, E6) -------------------------------------------------

@@ -116,7 +116,10 @@ def leave_e4(s, m, c, field) -> Fired | None:
 
 
 def _lost(s: Situation, c: FieldPlayerConfig) -> Fired | None:
-    return ("T8", ball_cause(s)) if s.ball_rel is None or s.ball_age_s > c.ball_lost_s else None
+    if s.ball_rel is None:
+        return "T8", ball_cause(s)
+    near = math.hypot(*s.ball_rel) < c.ball_near_feet_m
+    return ("T8", ball_cause(s)) if s.ball_age_s > (c.ball_lost_near_feet_s if near else c.ball_lost_s) else None
 
 
 def leave_e5(s, m, c, field) -> Fired | None:

@@ -34,8 +34,20 @@ def look_at(point: Point, camera: str) -> HeadRequest:
     return HeadRequest(kind="fixed", yaw_rad=yaw, pitch_rad=pitch, camera=camera)
 
 
-def ball_camera_for(distance_m: float, config: FieldPlayerConfig) -> str:
-    return "CameraBottom" if distance_m < config.bottom_camera_below_m else "CameraTop"
+def ball_camera_for(distance_m: float, m: BehaviorMemory, c: FieldPlayerConfig) -> str:
+    if m.bottom_camera_ok is False or distance_m >= c.bottom_camera_below_m:
+        return "CameraTop"
+    return "CameraBottom"
+
+
+def _note_camera(s: Situation, m: BehaviorMemory, wanted: str, c: FieldPlayerConfig) -> None:
+    """A player that never delivers the bottom camera when asked: fall back to the top one."""
+    if wanted != "CameraBottom" or m.bottom_camera_ok is not None or not s.frame_arrived:
+        return
+    if m.bottom_asked_since_s is None:
+        m.bottom_asked_since_s = s.time_s
+    elif s.time_s - m.bottom_asked_since_s > c.camera_switch_timeout_s:
+        m.bottom_camera_ok = False
 
 
 def follow_ball(s: Situation, m: BehaviorMemory, c: FieldPlayerConfig) -> HeadRequest:
@@ -45,7 +57,8 @@ def follow_ball(s: Situation, m: BehaviorMemory, c: FieldPlayerConfig) -> HeadRe
     if s.ball_rel is None:
         request = HeadRequest(kind="keep", camera=m.last_head.camera)
     else:
-        wanted = ball_camera_for(math.hypot(*s.ball_rel), c)
+        wanted = ball_camera_for(math.hypot(*s.ball_rel), m, c)
+        _note_camera(s, m, wanted, c)
         p = s.ball_percept
         if p is not None and s.ball_camera == wanted:
             # Pixel centres at integer indices: the image centre is ((w - 1) / 2, (h - 1) / 2).

@@ -30,6 +30,9 @@ class BehaviorMemory:
     ball_seen_rel: Point | None = None
     ball_seen_odometry: Odometry = field(default_factory=Odometry)
     last_head: HeadRequest = field(default_factory=HeadRequest)
+    #: does the player deliver the bottom camera when asked? None until known
+    bottom_camera_ok: bool | None = None
+    bottom_asked_since_s: float | None = None
     request_id: int = 0
     phase: str = ""
     phase_started_s: float = 0.0
@@ -124,6 +127,8 @@ def observe(inputs: BehaviorInputs, memory: BehaviorMemory, state: str, entered_
     _remember_posts(inputs, memory, config)
     odometry = inputs.motion.odometry
     percept = inputs.percepts.ball if inputs.percepts is not None else None
+    if inputs.percepts is not None and inputs.percepts.camera == "CameraBottom":
+        memory.bottom_camera_ok = True
     if percept is not None:
         memory.ball_seen_s = inputs.time_s
         memory.ball_seen_rel = (percept.x_m, percept.y_m)
