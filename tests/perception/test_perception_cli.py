@@ -39,7 +39,7 @@ def test_bench_names_a_missing_table(runner, tmp_path):
 
 
 def test_bench_prints_its_figures_as_the_last_line(runner, tmp_path):
-    res = runner.invoke(cli.app, ["perception-bench", "--out", str(tmp_path), "--samples", "3", "--pictures", "1", "--json"])
+    res = runner.invoke(cli.app, ["perception-bench", "--out", str(tmp_path), "--samples", "3", "--pictures", "1", "--walks", "0", "--json"])
     assert res.exit_code == 0, res.output
     figures = json.loads(res.stdout.strip().splitlines()[-1])
     for key in ("samples", "ball_recall", "ball_precision", "post_recall", "post_precision", "ball_error_rel_median",

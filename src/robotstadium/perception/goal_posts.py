@@ -148,6 +148,13 @@ def _foot_visible(labels: np.ndarray, c: PostCandidate) -> bool:
     return bool(2 * np.count_nonzero((below == ct.GREEN) | (below == ct.WHITE)) >= below.size)
 
 
+def _visible_height_m(view: CameraView, c: PostCandidate, horizontal_m: float) -> float:
+    """Height on the pole seen at the image's top edge, for a pole at that horizontal distance."""
+    ray = view.ray(c.centre_x_px, -0.5)
+    run = math.hypot(float(ray[0]), float(ray[1]))
+    return float(view.position_m[2] + ray[2] * horizontal_m / max(run, 1e-9))
+
+
 def detect_posts(
     labels: np.ndarray, view: CameraView, field: FieldConfig, cfg: GoalPostConfig = GoalPostConfig(),
     head_yaw_rad: float = 0.0, head_pitch_rad: float = 0.0,
@@ -174,6 +181,8 @@ def detect_posts(
                     expected_w = view.focal_px * field.goal_post_diameter_m / max(np.linalg.norm(horiz), 1e-3)
                     if abs(c.width_px - expected_w) > cfg.width_tolerance * expected_w + 1.5:
                         continue  # a goal-coloured blob whose size does not fit a post there
+                    if touches_top and _visible_height_m(view, c, np.linalg.norm(horiz)) < field.beacon_height_m / 3 + 0.03:
+                        continue  # all we see could be a beacon's lowest segment, its other colours above the image
                     position = (float(centre[0]), float(centre[1]))
                     distance = math.hypot(*position)
             side = crossbar_side(labels, c, cfg)

@@ -3,7 +3,8 @@
 Each sample places the robot (and two others) by a seeded reset, lets it settle a few ticks in its
 stand pose with the sample's head angles, takes one camera frame and runs the player's perception
 on it. Ground truth (robot pose, ball) comes from `sim.truth()`; what is visible comes from the
-simulator's segmentation of the same view. Scoring is in `perception_scoring`.
+simulator's segmentation of the same view. Scoring is in `perception_scoring`. Then a few walks
+under physics measure the self-locator fed by this vision (`perception_walk`).
 """
 
 from __future__ import annotations
@@ -11,7 +12,7 @@ from __future__ import annotations
 import json
 import math
 import time
-from dataclasses import dataclass
+from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import Callable
 
@@ -25,6 +26,7 @@ from robotstadium.perception.camera_model import camera_view
 from robotstadium.perception.perceptor import perceive_image
 from robotstadium.representations import ActuatorCommand
 from robotstadium.tools import perception_scoring as score
+from robotstadium.tools.perception_walk import WalkRunConfig, filter_run
 
 
 @dataclass(frozen=True)
@@ -35,6 +37,8 @@ class BenchConfig:
     settle_ticks: int = 10  # 0.1 s: the servos reach the head angles, the body comes to rest
     robots: int = 3  # the camera robot and two others that may hide the ball or posts
     ball_range_m: tuple[float, float] = (0.25, 3.2)
+    walks: int = 3  # filter runs: about 6 s of computing each
+    walk_duration_s: float = 10.0
 
 
 def _wrap(a: float) -> float:
@@ -109,6 +113,23 @@ def run_bench(cfg: BenchConfig, table: ct.ColourTable, out: Path, progress: Call
             if progress is not None:
                 progress(k + 1)
     figures = score.summarize(rows)
+    walks = []
+    with open(out / "walks.jsonl", "w") as log:
+        for w in range(cfg.walks):
+            result = filter_run(cfg.seed * 1000 + w, table, WalkRunConfig(duration_s=cfg.walk_duration_s))
+            walks.append(result)
+            log.write(json.dumps(asdict(result)) + "\n")
+            log.flush()
+            if progress is not None:
+                progress(cfg.samples + w + 1)
+    if walks:
+        figures["filter_error_m_median"] = float(np.median([r.error_m for r in walks]))
+        figures["filter_error_deg_median"] = float(np.median([r.error_deg for r in walks]))
+        figures["filter_walks"] = len(walks)
+        figures["filter_walks_fell"] = sum(r.fell for r in walks)
+        figures["filter_error_note"] = f"{cfg.walk_duration_s:g} s walks under physics, filter started near the true pose"
+    else:
+        figures["filter_error_note"] = "no walks run (--walks 0)"
     figures["table"] = table.source
     (out / "figures.json").write_text(json.dumps(figures, indent=2))
     return figures

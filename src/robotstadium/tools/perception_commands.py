@@ -63,6 +63,7 @@ def perception_bench_command(
     seed: int = typer.Option(0, "--seed"),
     table: Path = typer.Option(None, "--table", help="colour table file (default: the committed one)"),
     pictures: int = typer.Option(6, "--pictures", help="segmented frames with detections to write as PNG"),
+    walks: int = typer.Option(3, "--walks", help="10 s walks under physics for the self-locator's error"),
     json_out: bool = typer.Option(False, "--json", help="print the figures as one JSON object, last line"),
 ) -> None:
     """Vision and triangulation figures on images rendered by the stadium."""
@@ -73,6 +74,8 @@ def perception_bench_command(
         _error(f"--samples must be at least 1, got {samples}")
     if pictures < 0:
         _error(f"--pictures must be 0 or more, got {pictures}")
+    if walks < 0:
+        _error(f"--walks must be 0 or more, got {walks}")
     if out.exists() and not out.is_dir():
         _error(f"--out {out} exists and is not a folder")
     try:
@@ -80,9 +83,10 @@ def perception_bench_command(
     except ct.ColourTableError as exc:
         _error(str(exc))
     out.mkdir(parents=True, exist_ok=True)
-    progress, advance = _progress(samples, "perception bench")
+    progress, advance = _progress(samples + walks, "perception bench")
+    config = bench.BenchConfig(samples=samples, seed=seed, pictures=pictures, walks=walks)
     with progress:
-        figures = bench.run_bench(bench.BenchConfig(samples=samples, seed=seed, pictures=pictures), colour_table, out, advance)
+        figures = bench.run_bench(config, colour_table, out, advance)
     for key, value in figures.items():
         if not isinstance(value, (dict, list)):
             typer.echo(f"{key:32s} {value}")

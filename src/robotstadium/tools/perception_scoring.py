@@ -94,7 +94,7 @@ def score_sample(k: int, result: Perception, seg: np.ndarray, truth, frame_ms: f
     row["posts_found"] = sum(t["in_view"] and t.get("found", False) for t in truth_posts)
     row["post_detections"] = detections
     row["goals"] = len(p.goals)
-    row["beacons"] = [b.name for b in p.beacons]
+    row["beacons_in_view"], row["beacons_found"], row["beacon_detections"] = _score_beacons(p, view, seg, to_robot)
     # --- triangulation --------------------------------------------------------------------------
     sightings = sightings_from_percepts(p)
     tri = triangulate(sightings) if len(sightings) >= 2 else None
@@ -103,6 +103,25 @@ def score_sample(k: int, result: Perception, seg: np.ndarray, truth, frame_ms: f
         row["triangulation_error_deg"] = math.degrees(abs(_wrap(tri.pose.theta_rad - me.theta_rad)))
         row["triangulation_method"] = tri.method
     return row
+
+
+def _score_beacons(p, view, seg: np.ndarray, to_robot) -> tuple[int, int, list[bool]]:
+    """(beacons in view, of them found, correctness of each beacon percept)."""
+    f = DEFAULT_FIELD
+    h, w = seg.shape
+    cam_x, cam_y = float(view.position_m[0]), float(view.position_m[1])
+    in_view = found = 0
+    truth = {}
+    for name, (fx, fy, _) in f.beacons().items():
+        bx, by = to_robot(fx, fy)
+        pix = view.project((bx, by, f.beacon_height_m / 2))
+        visible = pix is not None and 1 <= pix[0] <= w - 2 and 0 <= pix[1] <= h - 1 and (
+            _near(seg, pix[0], pix[1], ct.YELLOW) or _near(seg, pix[0], pix[1], ct.BLUE))
+        truth[name] = (math.atan2(by - cam_y, bx - cam_x), math.atan2(f.beacon_diameter_m / 2, math.hypot(bx - cam_x, by - cam_y)))
+        in_view += visible
+        found += visible and any(b.name == name for b in p.beacons)
+    correct = [abs(_wrap(b.bearing_rad - truth[b.name][0])) <= truth[b.name][1] + BEARING_SLACK_RAD for b in p.beacons]
+    return in_view, found, correct
 
 
 def _median(values) -> float | None:
@@ -132,11 +151,13 @@ def summarize(rows: list[dict]) -> dict:
         "post_side_known_share": _ratio(len(known), sum(d["correct"] for d in dets)),
         "post_bearing_error_deg_median": _median(d.get("bearing_error_deg") for d in dets),
         "post_distance_error_rel_median": _median(d.get("distance_error_rel") for d in dets),
+        "beacons_in_view": sum(r["beacons_in_view"] for r in rows),
+        "beacon_recall": _ratio(sum(r["beacons_found"] for r in rows), sum(r["beacons_in_view"] for r in rows)),
+        "beacon_precision": _ratio(sum(sum(r["beacon_detections"]) for r in rows), sum(len(r["beacon_detections"]) for r in rows)),
         "triangulation_samples": len(tri),
         "triangulation_error_m_median": _median(r["triangulation_error_m"] for r in tri),
         "triangulation_error_deg_median": _median(r["triangulation_error_deg"] for r in tri),
-        "filter_error_m_median": None,
-        "filter_error_note": "not measured here: needs a walked path under physics (see report)",
+        "filter_error_m_median": None,  # filled by the walks of perception_bench
         "frame_ms_median": _median(r["frame_ms"] for r in rows),
         "camera_pose_ms_median": _median(r.get("camera_pose_ms") for r in rows),
         "frame_with_pose_ms_median": _median(r["frame_ms"] + r.get("camera_pose_ms", 0.0) for r in rows),
