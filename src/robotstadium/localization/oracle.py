@@ -21,8 +21,9 @@ import numpy as np
 from robotstadium import nao
 from robotstadium.field import DEFAULT_FIELD, FieldConfig
 from robotstadium.localization import camera_geometry as cg
+from robotstadium.localization.frames import field_to_robot
 from robotstadium.localization.landmarks import Landmark, field_landmarks
-from robotstadium.representations import BallPercept, BeaconPercept, GoalPostPercept, Percepts
+from robotstadium.representations import BallPercept, BeaconPercept, GoalPostPercept, Percepts, RobotPose
 
 
 @dataclass(frozen=True)
@@ -49,10 +50,7 @@ def head_joint_angles(head_yaw_rad: float, head_pitch_rad: float, base: np.ndarr
 
 
 def to_robot_frame(robot_xy_theta: tuple[float, float, float], x_m: float, y_m: float) -> tuple[float, float]:
-    rx, ry, th = robot_xy_theta
-    c, s = math.cos(th), math.sin(th)
-    dx, dy = x_m - rx, y_m - ry
-    return c * dx + s * dy, -s * dx + c * dy
+    return field_to_robot(RobotPose(*robot_xy_theta), x_m, y_m)
 
 
 class OraclePerceptProvider:
