@@ -148,3 +148,13 @@ def test_kick_correction_from_the_first_post_is_forgotten_after_the_kick():
     t10 = next(r for r in behavior.log if r.event == "T10")
     assert abs(t10.cause["post_correction_deg"]) < 3.0  # the oracle pose is right: little to correct
     assert behavior.state == "E1" and behavior.memory.heading_correction_rad == 0.0
+
+
+@pytest.mark.parametrize("seed", [0, 1])
+def test_scores_with_noisy_percepts_and_pose(seed):
+    noisy = ToyConfig(ball_noise_rel=0.05, pose_noise_m=0.05, pose_noise_rad=0.05, seed=seed)
+    world = ToyWorld(RobotPose(2.0, -1.5, 2.0), (2.2, 0.5), noisy)
+    behavior = FieldPlayerBehavior()
+    run(world, behavior, lambda w, b: w.goal is not None, max_time_s=60.0)
+    assert world.goal == "yellow"
+    _assert_kicks_toward_goal(world)

@@ -10,6 +10,7 @@ tested fast and deterministically, without physics, rendering or vision.
 from __future__ import annotations
 
 import math
+import random
 from dataclasses import dataclass, field
 
 from robotstadium import nao
@@ -39,6 +40,11 @@ class ToyConfig:
     body_radius_m: float = 0.12  # the ball cannot enter this circle around the torso
     pose_valid: bool = True  # False: the world model gives no pose, E2 must triangulate
     cameras: tuple[str, ...] = ("CameraTop", "CameraBottom")  # what the "player" delivers
+    #: Gaussian noise (std) on the ball percept, relative to its distance, and on the pose
+    ball_noise_rel: float = 0.0
+    pose_noise_m: float = 0.0
+    pose_noise_rad: float = 0.0
+    seed: int = 0
 
 
 @dataclass
@@ -84,6 +90,10 @@ class ToyWorld:
     _sweep_since: float = 0.0
     _track_time: float | None = None
     _odometry: Odometry = field(default_factory=Odometry)
+    _rng: random.Random = field(default_factory=random.Random)
+
+    def __post_init__(self) -> None:
+        self._rng.seed(self.config.seed)
 
     # --- the oracle senses ---------------------------------------------------------------------
     def _camera_tilt(self) -> float:
@@ -118,6 +128,8 @@ class ToyWorld:
         if not self.ball_hidden and d < self.config.ball_view_range_m and self._in_view(b, dep, dep):
             hh = nao.CAMERA_HEIGHT_PX
             y_px = (hh - 1) / 2 + math.tan(dep - self._camera_tilt()) / math.tan(VFOV / 2) * hh / 2
+            noise = self.config.ball_noise_rel * d
+            bx, by = bx + self._rng.gauss(0.0, noise), by + self._rng.gauss(0.0, noise)
             ball = BallPercept(bx, by, self._image_x(b), y_px, 3.0, b)
             self.ball_last_seen_s = self.time_s
         return Percepts(self.time_s, self.camera, tuple(posts), (), ball, self.head_yaw, self.head_pitch)
@@ -129,8 +141,10 @@ class ToyWorld:
 
     def inputs(self) -> BehaviorInputs:
         frame = self._percepts() if self._tick % self.config.frame_every_ticks == 0 else None
-        pose = RobotPose(self.robot.x_m, self.robot.y_m, self.robot.theta_rad, 0.05, 0.03, True) \
-            if self.config.pose_valid else RobotPose(0.0, 0.0, 0.0)
+        c, g = self.config, self._rng.gauss
+        pose = RobotPose(self.robot.x_m + g(0.0, c.pose_noise_m), self.robot.y_m + g(0.0, c.pose_noise_m),
+                         self.robot.theta_rad + g(0.0, c.pose_noise_rad), 0.05, 0.03, True) \
+            if c.pose_valid else RobotPose(0.0, 0.0, 0.0)
         seen = self.ball_last_seen_s > -math.inf
         estimate = BallEstimate(self.ball[0], self.ball[1], *self.ball_velocity, 0.05, self.ball_last_seen_s, seen)
         return BehaviorInputs(self.time_s, frame, pose, estimate, self.status(), self.attack_colour)

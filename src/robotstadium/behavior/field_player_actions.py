@@ -63,7 +63,7 @@ def enter(state: str, event: str | None, s: Situation, m: BehaviorMemory, c: Fie
     elif state == "E6":
         m.kick_style, m.kick_side_sign = kick_plan.choose_style(s, c, field)
         m.kick_foot = kick_plan.choose_foot(m.kick_style, m.kick_side_sign, s.ball_rel)
-        m.heading_correction_rad, m.positioned_since_s = 0.0, None
+        m.heading_correction_rad, m.positioned_since_s, m.settled = 0.0, None, False
         m.start_phase("look_post" if s.pose is not None else "approach", s.time_s)
     elif state == "E7":
         m.kick_foot = kick_plan.choose_foot(m.kick_style, m.kick_side_sign, s.ball_rel)
@@ -151,6 +151,15 @@ def step_to_kick(s, m, c, field) -> MotionRequest:
     """Turn and step until the ball sits in front of the kicking foot, on the kick line."""
     look = head.follow_ball(s, m, c)
     if s.ball_rel is None:
+        return MotionRequest("stand", head=look, request_id=m.request_id)
+    # Well inside the tolerances: stop and stand, so that the swaying walk does not shake the
+    # ball's relative position out of them again; walk again (a new request) once outside them.
+    # Standing always means inside, so T10 follows after the hold time: no dead band.
+    error = kick_plan.tolerance_error(s, m, c, field)
+    if m.settled != (error < (1.0 if m.settled else c.settle_within)):
+        m.settled = not m.settled
+        m.new_request()
+    if m.settled:
         return MotionRequest("stand", head=look, request_id=m.request_id)
     want = kick_plan.ball_target(m, c)
     heading_error = kick_plan.heading_error_rad(s, m, c, field)

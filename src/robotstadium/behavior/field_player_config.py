@@ -39,6 +39,7 @@ class FieldPlayerConfig:
     ball_close_m: float = 0.35  # E4: T7 below, T6 above
     ball_at_feet_m: float = 0.35  # E5: T9 below
     ball_lost_s: float = 3.0  # no sighting for this long: T8 *(choice)*
+    ball_carry_s: float = 1.0  # a sighting this recent, carried by odometry, is the ball's position
     replan_distance_m: float = 0.15  # the ball moved this far from the plan: replan
     replan_arrived_m: float = 0.05  # the plan's end reached without T9: replan from the ball now
     bottom_camera_below_m: float = 0.7  # track the ball with the bottom camera nearer than this
@@ -57,6 +58,7 @@ class FieldPlayerConfig:
     kick_tolerance_y_m: float = 0.025
     kick_heading_tolerance_rad: float = 10.0 * DEG
     positioned_hold_s: float = 0.2  # inside the tolerances this long: T10
+    settle_within: float = 0.7  # stop walking inside 0.7 x the tolerances (walk again beyond 1 x)
     side_kick_enabled: bool = True
     side_kick_window_rad: float = 20.0 * DEG  # goal direction within 90 +- this: side kick
     side_kick_ball_ahead_m: float = 0.10

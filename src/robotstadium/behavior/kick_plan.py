@@ -64,18 +64,23 @@ def heading_error_rad(s: Situation, m: BehaviorMemory, c: FieldPlayerConfig, fie
     return wrap_rad(target.theta_rad - s.pose.theta_rad)
 
 
+def tolerance_error(s: Situation, m: BehaviorMemory, c: FieldPlayerConfig, field: FieldConfig) -> float:
+    """The worst of the three kick-stance errors, each in units of its tolerance (< 1: inside)."""
+    if s.ball_rel is None:
+        return math.inf
+    target = ball_target(m, c)
+    return max(abs(s.ball_rel[0] - target[0]) / c.kick_tolerance_x_m,
+               abs(s.ball_rel[1] - target[1]) / c.kick_tolerance_y_m,
+               abs(heading_error_rad(s, m, c, field)) / c.kick_heading_tolerance_rad)
+
+
 def positioned(s: Situation, m: BehaviorMemory, c: FieldPlayerConfig, field: FieldConfig) -> float | None:
     """The heading error once the ball has sat inside the kick tolerances for the hold time."""
-    if s.ball_rel is None:
-        return None
-    target = ball_target(m, c)
-    error = heading_error_rad(s, m, c, field)
-    inside = (abs(s.ball_rel[0] - target[0]) < c.kick_tolerance_x_m
-              and abs(s.ball_rel[1] - target[1]) < c.kick_tolerance_y_m
-              and abs(error) < c.kick_heading_tolerance_rad)
-    if not inside:
+    if tolerance_error(s, m, c, field) >= 1.0:
         m.positioned_since_s = None
         return None
     if m.positioned_since_s is None:
         m.positioned_since_s = s.time_s
-    return error if s.time_s - m.positioned_since_s >= c.positioned_hold_s else None
+    if s.time_s - m.positioned_since_s < c.positioned_hold_s:
+        return None
+    return heading_error_rad(s, m, c, field)

@@ -44,6 +44,7 @@ class BehaviorMemory:
     kick_foot: str = "right"
     kick_side_sign: float = 0.0  # side kick: +1 the kick goes to the robot's left, -1 right
     positioned_since_s: float | None = None
+    settled: bool = False  # standing still inside the kick tolerances
     plan_ball: Point | None = None  # the ball position the current approach is built on
     replans: int = 0
 
@@ -135,8 +136,12 @@ def observe(inputs: BehaviorInputs, memory: BehaviorMemory, state: str, entered_
         memory.ball_seen_odometry = odometry
     pose = _own_pose(inputs, memory)
     estimate = inputs.ball
+    carried_age_s = inputs.time_s - memory.ball_seen_s
     if percept is not None:
         ball_rel: Point | None = (percept.x_m, percept.y_m)
+    elif memory.ball_seen_rel is not None and carried_age_s < config.ball_carry_s:
+        # A recent sighting moved by odometry beats the estimate seen through the pose's noise.
+        ball_rel = carry_point(memory.ball_seen_rel, memory.ball_seen_odometry, odometry)
     elif estimate.valid and inputs.pose.valid:
         ball_rel = field_to_robot(inputs.pose, estimate.x_m, estimate.y_m)
     elif memory.ball_seen_rel is not None:
