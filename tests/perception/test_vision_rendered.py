@@ -110,3 +110,12 @@ def test_oracle_provider_from_the_stadium_agrees_with_vision(sim, table):
     seen = oracle(frame)
     vision = perceive(image, frame, table)
     assert {(p.colour, p.side) for p in seen.posts} == {(p.colour, p.side) for p in vision.posts}
+
+
+@pytest.mark.parametrize("y_m, theta_deg, name", [(1.2, 90.0, "beacon_left"), (-1.2, -90.0, "beacon_right")])
+def test_beacon_cut_by_the_image_top_is_still_told_apart(sim, table, y_m, theta_deg, name):
+    # head pitched down: the top segment is above the image, bottom and middle remain
+    p = _posts(sim, table, 0.0, y_m, theta_deg, head_pitch_deg=29.0)
+    assert [b.name for b in p.beacons] == [name]
+    assert p.beacons[0].distance_m == pytest.approx(1.2, rel=0.05)
+    assert not p.posts

@@ -42,6 +42,30 @@ def _segments(rows: np.ndarray) -> list[tuple[int, int]]:
     return [(v, n) for v, n in out]
 
 
+def _identify(segs: list[tuple[int, int]], top_cut: bool, bottom_cut: bool, field: FieldConfig, cfg: BeaconConfig) -> str | None:
+    """The beacon whose colours read as `segs` (top to bottom), or None.
+
+    Three segments of similar height must match a beacon's order exactly. When the image border
+    cuts the pole, two segments with the whole end segment still tell the beacons apart: their
+    end colours differ (yellow at both ends of the +y pole, blue at both ends of the -y pole)."""
+    colours = {name: tuple(ct.CLASS_INDEX[c] for c in cs) for name, (_, _, cs) in field.beacons().items()}
+    seen = tuple(v for v, _ in reversed(segs))  # bottom up
+    lengths = np.array([n for _, n in reversed(segs)], dtype=float)
+    if len(segs) == 3:
+        whole = lengths[int(bottom_cut): 3 - int(top_cut)]  # cut segments are shorter: judge whole ones
+        ratio = whole / whole.mean() if whole.size else np.ones(1)
+        if not np.all((ratio >= cfg.segment_ratio_min) & (ratio <= cfg.segment_ratio_max)):
+            return None
+        return next((n for n, c in colours.items() if c == seen), None)
+    if len(segs) == 2 and top_cut != bottom_cut:
+        # the end segment is whole; the middle one, cut or not, is no longer than a segment
+        whole, other = (lengths[0], lengths[1]) if top_cut else (lengths[1], lengths[0])
+        if other > cfg.segment_ratio_max * whole:
+            return None
+        return next((n for n, c in colours.items() if (c[:2] == seen if top_cut else c[1:] == seen)), None)
+    return None
+
+
 def detect_beacons(
     labels: np.ndarray, view: CameraView, field: FieldConfig, cfg: BeaconConfig = BeaconConfig()
 ) -> tuple[BeaconPercept, ...]:
@@ -52,7 +76,6 @@ def detect_beacons(
     r0, c0 = int(rows[0]), int(cols[0])  # label only the goal-coloured part of the image
     crop = mask[r0 : rows[-1] + 1, c0 : cols[-1] + 1].astype(np.uint8)
     count, _, stats, _ = cv2.connectedComponentsWithStats(crop, connectivity=8, ltype=cv2.CV_16U)
-    names = {tuple(ct.CLASS_INDEX[c] for c in colours): name for name, (_, _, colours) in field.beacons().items()}
     found: list[BeaconPercept] = []
     for k in range(1, count):
         x, y, w, h, _ = (int(v) for v in stats[k])
@@ -65,16 +88,8 @@ def detect_beacons(
         per_row = np.where(yellow >= cfg.row_fill, ct.YELLOW, np.where(blue >= cfg.row_fill, ct.BLUE, ct.UNKNOWN))
         segs = _segments(per_row)
         segs = [s for s in segs if s[1] >= cfg.min_segment_px]
-        if len(segs) != 3:
-            continue
-        order_bottom_up = tuple(v for v, _ in reversed(segs))
-        if order_bottom_up not in names:
-            continue
-        lengths = np.array([n for _, n in segs], dtype=float)
-        top_cut, bottom_cut = y == 0, y + h >= labels.shape[0]
-        # a segment cut by the image border is shorter than the others: only judge whole ones
-        whole = lengths[int(top_cut) : len(lengths) - int(bottom_cut)]
-        if whole.size and not np.all((whole / whole.mean() >= cfg.segment_ratio_min) & (whole / whole.mean() <= cfg.segment_ratio_max)):
+        name = _identify(segs, y == 0, y + h >= labels.shape[0], field, cfg)
+        if name is None:
             continue
         centre_x = x + (w - 1) / 2.0
         centre_y = y + (h - 1) / 2.0
@@ -92,7 +107,7 @@ def detect_beacons(
                 centre = ground[:2] + direction * field.beacon_diameter_m / 2.0
                 distance = float(np.hypot(*centre))
         found.append(BeaconPercept(
-            name=names[order_bottom_up], bearing_rad=view.bearing_rad(centre_x, centre_y),
+            name=name, bearing_rad=view.bearing_rad(centre_x, centre_y),
             image_x_px=centre_x, distance_m=distance,
         ))
     return tuple(found)
