@@ -82,3 +82,16 @@ def test_table_from_counts_takes_the_majority_and_fills_near_gaps():
 def test_a_table_of_the_wrong_shape_cannot_be_built():
     with pytest.raises(ValueError, match="64"):
         ct.ColourTable(np.zeros((32, 32, 32), np.uint8))
+
+
+def test_committed_table_matches_the_stadium_rendering():
+    """Fresh scenes (a seed calibration never used), scored against the simulator's segmentation:
+    fails when the stadium's colours or lights change and the table needs `robotstadium calibrate`."""
+    from robotstadium.tools import calibrate as cal
+
+    counts = cal.collect_counts(cal.CalibrationConfig(images=8, seed=12345, robots=6))
+    recall = cal.pixel_accuracy(ct.load_default_table(), counts)
+    for name in ("green", "orange", "yellow", "blue", "cyan", "magenta"):
+        if name in recall:
+            assert recall[name] > 0.97, (name, recall[name])
+    assert {"green", "yellow", "blue"} <= set(recall)

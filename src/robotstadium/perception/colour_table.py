@@ -115,22 +115,22 @@ class ShadingModel:
 
 def nominal_table(shading: ShadingModel = ShadingModel()) -> ColourTable:
     """A table from the field's nominal colours (field.COLOURS_RGBA) under `shading`."""
+    from scipy.spatial import cKDTree
+
     centres = (np.arange(_LEVELS) + 0.5) / _LEVELS
     grid = np.stack(np.meshgrid(centres, centres, centres, indexing="ij"), axis=-1).reshape(-1, 3)
-    best = np.full(len(grid), np.inf)
-    labels = np.zeros(len(grid), dtype=np.uint8)
     a = np.linspace(shading.diffuse_min, shading.diffuse_max, shading.samples)
     s = np.linspace(0.0, shading.specular_max, max(2, shading.samples // 3))
+    shades, owners = [], []
     for name in CLASS_NAMES[1:]:
         albedo = np.array(COLOURS_RGBA[name][:3])
         shaded = np.clip(a[:, None, None] * albedo + s[None, :, None], 0.0, 1.0).reshape(-1, 3)
-        dist = np.full(len(grid), np.inf)
-        for colour in shaded:  # a few dozen shades: a loop keeps memory small
-            dist = np.minimum(dist, np.linalg.norm(grid - colour, axis=1))
-        closer = dist < best
-        best[closer] = dist[closer]
-        labels[closer] = CLASS_INDEX[name]
-    labels[best > shading.max_distance] = UNKNOWN
+        shades.append(shaded)
+        owners.append(np.full(len(shaded), CLASS_INDEX[name], dtype=np.uint8))
+    # every table cell takes the class of the nearest shaded nominal colour, if near enough
+    dist, nearest = cKDTree(np.concatenate(shades)).query(grid)
+    labels = np.concatenate(owners)[nearest]
+    labels[dist > shading.max_distance] = UNKNOWN
     return ColourTable(labels.reshape((_LEVELS,) * 3), source="nominal")
 
 
