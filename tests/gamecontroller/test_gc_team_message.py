@@ -103,6 +103,9 @@ def test_receiver_keeps_teammates_and_counts_the_rest():
     assert receiver.accepted == 2
     assert dict(receiver.rejections) == {"own_message": 1, "unknown_sender": 2, "bad_length": 1}
     assert sorted(receiver.heard_from(11.0)) == [2, 3]
+    # GameController packets share the channel: ignored, not counted as bad team messages
+    assert receiver.feed_many([b"RGme" + bytes(684), b"RGrt\x02\x05\x01\x02"], 10.0) == []
+    assert receiver.ignored_not_team == 2 and sum(receiver.rejections.values()) == 4
     assert receiver.heard_from(12.5) == {}  # nobody heard for 2 s: play alone
 
 
@@ -112,7 +115,7 @@ def test_fuzz_random_bytes(data):
     receiver = TeamMessageReceiver(team=5, own_player=1, teammates=(1, 2, 3))
     receiver.feed(data, 0.0)
     receiver.feed(b"RStm\x01" + data, 0.0)
-    assert receiver.accepted + sum(receiver.rejections.values()) == 2
+    assert receiver.accepted + sum(receiver.rejections.values()) + receiver.ignored_not_team == 2
 
 
 @settings(max_examples=1500, deadline=None)

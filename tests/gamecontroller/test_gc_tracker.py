@@ -7,7 +7,7 @@ import random
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from robotstadium.gamecontroller.codec import encode_return_data
+from robotstadium.gamecontroller.codec import decode_return_data, encode_return_data
 from robotstadium.gamecontroller.constants import GameState, Penalty, SecondaryState
 from robotstadium.gamecontroller.packets import ReturnData
 from robotstadium.gamecontroller.sender import MatchSetup, PacketBuilder
@@ -48,7 +48,7 @@ def _run(lost) -> list[tuple[float, float]]:
     tracker = GameStateTracker(TrackerConfig(team_number=5, player_number=2))
     lags = []
     pending: list[float] = []
-    for tick in range(0, 1280):  # 20 Hz ticks (the lags' resolution), 64 s
+    for tick in range(0, 1400):  # 20 Hz ticks (the lags' resolution), 70 s
         time_s = tick / 20.0
         start, state, extra = _truth_at(time_s)
         if tick % 10 == 0:
@@ -81,7 +81,7 @@ def test_follows_the_game_within_2_s_with_half_the_packets_lost():
     for seed in range(10):
         lags = _run(_half_lost(seed))
         assert len(lags) == len(SCRIPT)
-        # at most 3 packets in a row are lost (end of one pair, start of the next): 1.5 s at worst
+        # at most 2 packets in a row are lost (end of one pair, start of the next): 1 s at worst
         assert max(lag for _, lag in lags) <= 2.0, (seed, lags)
 
 
@@ -193,3 +193,14 @@ def test_mutilated_packets_never_change_the_state(data):
         raw[24] = raw[24 + 332] = data.draw(st.integers(0, 255).filter(lambda v: v != 5))
     assert not tracker.feed(bytes(raw), 10.05)
     assert tracker.state(10.1) == before
+
+
+def test_return_packets_once_per_period_after_the_first_packet():
+    tracker = GameStateTracker(TrackerConfig(team_number=5, player_number=2, return_period_s=1.0))
+    assert tracker.return_packet_due(0.0) is None  # nobody to answer yet
+    tracker.feed(PLAYING_3, 10.0)
+    sent = [t / 10 for t in range(100, 131) if tracker.return_packet_due(t / 10) is not None]
+    assert sent == [10.0, 11.0, 12.0, 13.0]
+    tracker2 = GameStateTracker(TrackerConfig(team_number=5, player_number=2))
+    tracker2.feed(PLAYING_3, 10.0)
+    assert decode_return_data(tracker2.return_packet_due(10.0)) == ReturnData(5, 2, 2)

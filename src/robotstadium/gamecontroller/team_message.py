@@ -19,7 +19,7 @@ from typing import Iterable
 import construct as cs
 
 from robotstadium.gamecontroller.codec import I16, U8, U16, PacketError, build_checked, check_frame
-from robotstadium.gamecontroller.constants import HL_MAX_PLAYERS
+from robotstadium.gamecontroller.constants import GAMECONTROLLER_HEADER, HL_MAX_PLAYERS, RETURN_HEADER
 
 TEAM_MESSAGE_HEADER = b"RStm"
 TEAM_MESSAGE_VERSION = 1
@@ -164,8 +164,12 @@ class TeamMessageReceiver:
         self.accepted = 0
         self.rejections: Counter[str] = Counter()
         self.latest: dict[int, tuple[float, TeamMessage]] = {}
+        self.ignored_not_team = 0  # GameController packets on the same channel: not errors
 
     def feed(self, datagram: bytes, time_s: float) -> TeamMessage | None:
+        if isinstance(datagram, (bytes, bytearray)) and bytes(datagram[:4]) in (GAMECONTROLLER_HEADER, RETURN_HEADER):
+            self.ignored_not_team += 1
+            return None
         try:
             message = decode_team_message(datagram)
         except PacketError as exc:
@@ -181,6 +185,9 @@ class TeamMessageReceiver:
         self.accepted += 1
         self.latest[message.player] = (time_s, message)
         return message
+
+    def feed_many(self, datagrams: Iterable[bytes], time_s: float) -> list[TeamMessage]:
+        return [m for m in (self.feed(d, time_s) for d in datagrams) if m is not None]
 
     def heard_from(self, time_s: float, max_age_s: float = 2.0) -> dict[int, TeamMessage]:
         """Teammates heard within `max_age_s`: with none, the player plays alone (the paper's FSM)."""

@@ -11,18 +11,19 @@ packet, which the GameController repeats twice a second.
 from __future__ import annotations
 
 from collections import Counter
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
-from robotstadium.gamecontroller.codec import PacketDecoder, decode_game_control_data
+from robotstadium.gamecontroller.codec import PacketDecoder, decode_game_control_data, encode_return_data
 from robotstadium.gamecontroller.constants import (
     HL_MAX_PLAYERS,
     RETURN_HEADER,
     GameState,
+    ReturnMessage,
     Penalty,
     SecondaryState,
     name_of,
 )
-from robotstadium.gamecontroller.packets import GameControlData
+from robotstadium.gamecontroller.packets import GameControlData, ReturnData
 from robotstadium.gamecontroller.team_message import TEAM_MESSAGE_HEADER
 
 OTHER_PROTOCOL_HEADERS = frozenset({RETURN_HEADER, TEAM_MESSAGE_HEADER})
@@ -37,6 +38,8 @@ class TrackerConfig:
     #: a packet number behind the last one is a late or replayed packet, unless the last one is
     #: this old (then the GameController was restarted and counts from 0 again)
     stale_horizon_s: float = 5.0
+    #: the robot answers ALIVE at most this often, once it has heard the GameController
+    return_period_s: float = 1.0
 
     def __post_init__(self) -> None:
         if not 0 <= self.team_number <= 255:
@@ -98,6 +101,7 @@ class GameStateTracker:
         self._state = TrackedGameState()
         self.last_packet: GameControlData | None = None
         self.ignored_not_gc = 0  # datagrams of other protocols (team messages), not errors
+        self._last_return_s: float | None = None
 
     # --- input -------------------------------------------------------------------------------
     def feed(self, datagram: bytes, time_s: float) -> bool:
@@ -171,13 +175,22 @@ class GameStateTracker:
         self.last_packet = packet
 
     # --- output ------------------------------------------------------------------------------
+    def return_packet_due(self, time_s: float, message: int = ReturnMessage.ALIVE) -> bytes | None:
+        """The RGrt packet to send now (into `ActuatorCommand.send`), or None: one per period."""
+        if not self._state.heard:
+            return None
+        if self._last_return_s is not None and time_s - self._last_return_s < self.config.return_period_s:
+            return None
+        self._last_return_s = time_s
+        return encode_return_data(ReturnData(self.config.team_number, self.config.player_number, message))
+
     def state(self, time_s: float) -> TrackedGameState:
         """The tracked state, with `connected` evaluated at `time_s`."""
         s = self._state
         connected = s.last_packet_time_s is not None and time_s - s.last_packet_time_s <= self.config.connection_timeout_s
         if connected == s.connected:
             return s
-        return TrackedGameState(**{**s.__dict__, "connected": connected})
+        return replace(s, connected=connected)
 
     @property
     def accepted(self) -> int:
