@@ -12,7 +12,7 @@ The player acts on its own estimates only: nothing here imports the stadium.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Sequence
 
 import numpy as np
@@ -85,21 +85,23 @@ class Player:
         if not self._started:
             self.motion.reset(frame)
             self._started = True
-        # perception: only when the camera brought a new image
-        percepts = self.perceptor(frame, self.config.camera)
+        # perception: every camera that brought a new image this tick
+        percepts_now = [p for p in (self.perceptor(frame, cam) for cam in frame.images) if p is not None]
+        percepts = percepts_now[-1] if percepts_now else None
         if percepts is not None:
             self.percepts = percepts
-            self.last_image = frame.images[self.config.camera].pixels_rgb
-        # localization: odometry from the last motion status, landmarks from this image
-        self.pose = self.self_locator.update_from_status(self.status, () if percepts is None else percepts)
-        self.ball = self.ball_filter.step(frame.time_s, None if percepts is None else percepts, self.pose)
+            self.last_image = frame.images[percepts.camera].pixels_rgb
+        # localization: odometry from the last motion status, landmarks from this tick's images
+        self.pose = self.self_locator.update_from_status(self.status, percepts_now)
+        ball_percept = next((p.ball for p in reversed(percepts_now) if p.ball is not None), None)
+        self.ball = self.ball_filter.update(frame.time_s, ball_percept, self.pose)
         # behavior: the automaton decides
         request, _events = self.behavior.step(
             BehaviorInputs(frame.time_s, percepts, self.pose, self.ball, self.status, self.config.attack)
         )
-        # motion: joint targets for this tick
+        # motion: joint targets for this tick; the camera the behavior wants to look through
         command, self.status = self.motion.step(frame, request)
-        return command
+        return replace(command, cameras=(request.head.camera,))
 
     @property
     def debug(self) -> PlayerDebug:
