@@ -60,10 +60,12 @@ def interpolate_pose(a: Pose2D, b: Pose2D, fraction: float) -> Pose2D:
 
 @dataclass(frozen=True)
 class StepLimits:
-    forward_m: float = 0.10  # per step, the centre's advance (speed = forward_m / step time)
+    forward_m: float = 0.08  # per step: 0.2 m/s at 0.4 s steps (0.10 slipped and spun the support foot)
     backward_m: float = 0.05
     side_m: float = 0.05  # an opening sideways step
-    turn_rad: float = math.radians(20.0)  # an opening turn step; the closing step adds nothing
+    turn_rad: float = math.radians(20.0)  # an opening turn step
+    closing_turn_rad: float = math.radians(6.0)  # a closing step may toe in this much (heading fixes)
+    speed_change_m: float = 0.04  # largest change of sx from one step to the next (no jerky starts)
     stance_width_m: float = 0.10  # between the ankles (the hips are 0.10 m apart)
 
 
@@ -110,20 +112,30 @@ def landing(support: Pose2D, swing_side: str, size: StepSize, limits: StepLimits
     return centre.compose(Pose2D(0.0, sign * limits.stance_width_m / 2))
 
 
-def limit_step(wanted: StepSize, swing_side: str, limits: StepLimits) -> tuple[StepSize, bool]:
+def limit_step(wanted: StepSize, swing_side: str, limits: StepLimits, previous_sx_m: float | None = None
+               ) -> tuple[StepSize, bool]:
     """The feasible step closest to `wanted` for this swing foot; True when it had to be cut.
 
-    Sideways and turning parts only open with the foot on their side. The three parts share one
-    budget (|sx|/max + |sy|/max + |s_theta|/max <= 1) so that a combined step is never a maximal
-    step in every direction at once.
+    Sideways steps only open with the foot on their side; turns too, except a small toe-in of the
+    closing foot that lets the heading loop act on every step. The three parts share one
+    elliptical budget ((sx/max)^2 + (sy/max)^2 + (s_theta/max)^2 <= 1): a combined step is never
+    maximal in every direction at once, and a small heading fix costs the forward step little.
+    sx changes by at most `speed_change_m` from the previous step.
     """
     sign = 1.0 if swing_side == "left" else -1.0
     sy = wanted.sy_m if wanted.sy_m * sign > 0 else 0.0
-    st = wanted.stheta_rad if wanted.stheta_rad * sign > 0 else 0.0
-    sx_max = limits.forward_m if wanted.sx_m >= 0 else limits.backward_m
-    budget = abs(wanted.sx_m) / sx_max + abs(sy) / limits.side_m + abs(st) / limits.turn_rad
+    if wanted.stheta_rad * sign > 0:
+        st = wanted.stheta_rad
+    else:
+        st = max(-limits.closing_turn_rad, min(limits.closing_turn_rad, wanted.stheta_rad))
+    sx = wanted.sx_m
+    if previous_sx_m is not None:
+        sx = max(previous_sx_m - limits.speed_change_m, min(previous_sx_m + limits.speed_change_m, sx))
+    sx_max = limits.forward_m if sx >= 0 else limits.backward_m
+    budget = math.sqrt((sx / sx_max) ** 2 + (sy / limits.side_m) ** 2 + (st / limits.turn_rad) ** 2)
     scale = 1.0 if budget <= 1.0 else 1.0 / budget
-    return StepSize(wanted.sx_m * scale, sy * scale, st * scale), scale < 1.0 - 1e-9
+    cut = scale < 1.0 - 1e-9 or abs(sx - wanted.sx_m) > 1e-9
+    return StepSize(sx * scale, sy * scale, st * scale), cut
 
 
 def first_swing_side(wanted: StepSize) -> str:

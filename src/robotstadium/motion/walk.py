@@ -40,7 +40,8 @@ class WalkConfig:
     torso_height_m: float = 0.305  # below the stand's 0.326 m so that long steps stay reachable
     torso_pitch_rad: float = math.radians(3.0)
     settle_s: float = 0.40  # after the terminal shift, before the walk reports done
-    heading_gain: float = 0.7  # fraction of the heading error an opening step corrects
+    heading_gain: float = 1.0  # step yaw per rad of heading error (the torso turns half of it)
+    steer_distance_m: float = 0.4  # beyond this a walk_to walks facing its target
     arrive_tolerance_m: float = 0.01
     arrive_tolerance_rad: float = math.radians(1.0)
     planned_steps: int = 6  # covers the 1.6 s preview at 0.4 s per step
@@ -114,6 +115,7 @@ class WalkGenerator:
         self._measured_heading = odometry.theta_rad
         self._torso_plan = torso
         self._next_swing = "left"
+        self._last_sx = 0.0
         self._prev_zmp = com_xy
         self.timeline = self._plan(cfg.start_hold_s, first=True)
 
@@ -135,7 +137,7 @@ class WalkGenerator:
     def _replan_current(self) -> None:
         """A new request changes the current step too, as long as its foot has not lifted."""
         tl = self.timeline
-        if tl.steps and self.t_s < tl.steps[0].swing_start_s:
+        if tl.steps and self.t_s < tl.steps[0].swing_start_s and self.steps_taken == 0:
             first = self.steps_taken == 0
             swing = None if first else tl.steps[0].step.swing_side
             self.timeline = self._plan(tl.steps[0].step.start_s, swing, first=first)
@@ -149,6 +151,11 @@ class WalkGenerator:
             rem = walk_target.relative_to(fs.step_centre(support, swing_side, cfg.limits))
             if abs(rem.x_m) < cfg.arrive_tolerance_m and abs(rem.y_m) < cfg.arrive_tolerance_m:
                 rem = Pose2D(0.0, 0.0, rem.theta_rad)
+            distance = math.hypot(rem.x_m, rem.y_m)
+            if distance > cfg.steer_distance_m and rem.x_m > 0:
+                # Far away: face the target and walk at it; drift becomes a small turn, not a
+                # side step that would eat the step budget. The final heading comes when near.
+                return StepSize(distance, 0.0, math.atan2(rem.y_m, rem.x_m) * cfg.heading_gain)
             theta = fs.wrap_angle(rem.theta_rad)
             if abs(theta) < cfg.arrive_tolerance_rad:
                 theta = 0.0
@@ -170,9 +177,11 @@ class WalkGenerator:
             swing = fs.first_swing_side(self._wanted(0, "left", feet["right"], walk_target))
         steps: list[TimedStep] = []
         t, terminal = start_s, False
+        previous_sx = 0.0 if first else self._last_sx
         for i in range(cfg.planned_steps):
             support = feet[fs.other_side(swing)]
-            size, _ = fs.limit_step(self._wanted(i, swing, support, walk_target), swing, cfg.limits)
+            size, _ = fs.limit_step(self._wanted(i, swing, support, walk_target), swing, cfg.limits, previous_sx)
+            previous_sx = size.sx_m
             land = fs.landing(support, swing, size, cfg.limits)
             if size.is_zero and self._goal_reached(swing, support, walk_target):
                 parallel = land.relative_to(feet[swing])
@@ -222,6 +231,7 @@ class WalkGenerator:
             else:
                 self.right = done_step.swing_to
             self.steps_taken += 1
+            self._last_sx = done_step.size.sx_m
             self._prev_zmp = zmp_point(done_step.support, done_step.support_side, cfg.timeline)
             # Re-anchor the odometry link on the planned torso, then plan from the new support.
             self.world_from_walk = odometry.compose(self._torso_plan.inverse())

@@ -1,0 +1,85 @@
+"""`robotstadium motion-bench`: the motion layer's measured figures, as one JSON line.
+
+The bench is a list of sections, each a function (out_dir, seed, trials, log) -> dict of keys;
+their dicts are merged in order. The walk section is here; the keyframe section (kicks, get-ups,
+fall detection) comes from `motion.bench_keyframes`. A new section is one more entry in
+`BENCH_SECTIONS`.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import sys
+import time
+from pathlib import Path
+from typing import Callable
+
+import typer
+
+Section = Callable[[Path | None, int, int, Callable[[str], None]], dict]
+
+
+def _walk_section(out_dir: Path | None, seed: int, trials: int, log: Callable[[str], None]) -> dict:
+    from robotstadium.motion.bench_walk import bench_walk
+
+    return bench_walk(trials=trials, seed=seed, out_dir=out_dir, log=log)
+
+
+def _keyframe_section(out_dir: Path | None, seed: int, trials: int, log: Callable[[str], None]) -> dict:
+    from robotstadium.motion.bench_keyframes import KeyframeBenchConfig, bench_keyframes
+
+    # 10 kicks of each kind and 10 falls from each side (issue 3 item 8), fewer when asked
+    config = KeyframeBenchConfig(kicks_per_kind=min(10, trials), falls_per_side=min(10, trials))
+    return bench_keyframes(out_dir, seed, config, log=log)
+
+
+BENCH_SECTIONS: dict[str, Section] = {"walk": _walk_section, "keyframes": _keyframe_section}
+
+
+def _clean(value):
+    """JSON has no inf/nan: such figures are reported as null."""
+    if isinstance(value, float) and not math.isfinite(value):
+        return None
+    return value
+
+
+def motion_bench(
+    out: Path = typer.Option(Path("runs/motion-bench"), "--out", help="folder for the MP4s"),
+    trials: int = typer.Option(20, "--trials", help="straight 2 m walks (each with its own perturbed model)"),
+    seed: int = typer.Option(0, "--seed"),
+    sections: str = typer.Option(",".join(BENCH_SECTIONS), "--sections", help="comma-separated: " + ", ".join(BENCH_SECTIONS)),
+    as_json: bool = typer.Option(False, "--json", help="print the figures as one JSON object on the last line"),
+) -> None:
+    """Seeded walk, turn, kick, get-up and fall-detection trials in the stadium, through the motors."""
+    if not 1 <= trials <= 1000:
+        typer.echo(f"error: --trials must be 1..1000, got {trials}", err=True)
+        raise typer.Exit(2)
+    chosen = [s.strip() for s in sections.split(",") if s.strip()]
+    unknown = [s for s in chosen if s not in BENCH_SECTIONS]
+    if unknown or not chosen:
+        typer.echo(f"error: unknown section(s) {unknown or sections!r}; known: {', '.join(BENCH_SECTIONS)}", err=True)
+        raise typer.Exit(2)
+    out.mkdir(parents=True, exist_ok=True)
+
+    def log(message: str) -> None:
+        print(message, file=sys.stderr if as_json else sys.stdout, flush=True)
+
+    result: dict = {"seed": seed}
+    for name in chosen:
+        started = time.time()
+        figures = BENCH_SECTIONS[name](out, seed, trials, log)
+        result.update(figures)
+        log(f"section {name}: {time.time() - started:.0f} s wall")
+        # Written as it goes, so that a long bench leaves its figures even when interrupted.
+        (out / "motion_bench.json").write_text(json.dumps({k: _clean(v) for k, v in result.items()}, indent=2))
+    result = {k: _clean(v) for k, v in result.items()}
+    if as_json:
+        print(json.dumps(result))
+    else:
+        for key, value in result.items():
+            print(f"{key}: {value}")
+
+
+def register(app: typer.Typer) -> None:
+    app.command("motion-bench")(motion_bench)

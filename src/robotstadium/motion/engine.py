@@ -1,0 +1,211 @@
+"""The motion engine: the one interface between the behavior and the motors.
+
+`step(frame, request) -> (ActuatorCommand, MotionStatus)` once per 10 ms tick. The engine owns
+the walk (walk, walk_to, turn, stop), standing, odometry and the dispatch to the keyframed kicks
+and get-ups, the fall detector and the head controller. Rules:
+
+* a request is identified by its request_id: a new id starts the motion anew, the same id
+  continues it (a `walk` may update its velocities under the same id);
+* values beyond the walk's limits are clamped, and the clamped fields are named in the status;
+* while falling, lying or getting up, any request but `get_up` is refused (`refused` says why),
+  and a refused request is never executed later, half-way or otherwise;
+* a fall aborts whatever runs: the protective posture takes over at once.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from robotstadium import nao
+from robotstadium.motion.engine_requests import RequestLimits, clamp_request, relative_target
+from robotstadium.motion.fall_detector import FallDetector, FallDetectorConfig, protective_command
+from robotstadium.motion.get_up import GetUp, GetUpConfig
+from robotstadium.motion.head_control import HeadConfig, HeadController
+from robotstadium.motion.keyframes import KeyframePlayer
+from robotstadium.motion.kicks import kick_motion
+from robotstadium.motion.odometry import OdometryConfig, OdometryEstimator
+from robotstadium.motion.poses import STAND_POSE_RAD
+from robotstadium.motion.walk import WalkConfig, WalkGenerator
+from robotstadium.motion.walk_timeline import min_jerk
+from robotstadium.representations import ActuatorCommand, MotionRequest, MotionStatus, SensorFrame
+
+
+@dataclass(frozen=True)
+class EngineConfig:
+    walk: WalkConfig = field(default_factory=WalkConfig)
+    odometry: OdometryConfig = field(default_factory=OdometryConfig)
+    fall: FallDetectorConfig = field(default_factory=FallDetectorConfig)
+    get_up: GetUpConfig = field(default_factory=GetUpConfig)
+    head: HeadConfig = field(default_factory=HeadConfig)
+    requests: RequestLimits | None = None  # None: what the walk configuration can do
+    stand_transition_s: float = 0.6  # from wherever the joints are to the stand pose
+    detect_falls: bool = True
+
+
+class MotionEngine:
+    def __init__(self, config: EngineConfig = EngineConfig()) -> None:
+        self.config = config
+        self.walker = WalkGenerator(config.walk)
+        self.odometry = OdometryEstimator(config.odometry)
+        self.fall = FallDetector(config.fall)
+        self.head = HeadController(config.head)
+        self.get_up = GetUp(config.get_up)
+        self.limits = config.requests or RequestLimits.from_walk(config.walk)
+        self._stand_settled = False
+
+    def reset(self, frame: SensorFrame) -> None:
+        self.odometry.reset(frame)
+        self.fall.reset()
+        self.head = HeadController(self.config.head)
+        self.walker.active = False
+        self.motion = "stand"
+        self.request_id: int | None = None
+        self.done = True
+        self.refused: str | None = None
+        self.clamped: tuple[str, ...] = ()
+        self._pending: MotionRequest | None = None  # a kick waiting for the walk to stop
+        self._kick: KeyframePlayer | None = None
+        self._walk_request: MotionRequest | None = None
+        self._begin_stand(frame)
+
+    # --- motions ----------------------------------------------------------------------------------
+    def _begin_stand(self, frame: SensorFrame) -> None:
+        self.motion = "stand"
+        self._stand_from = np.array(frame.joint_angles_rad, dtype=float)
+        self._stand_start_s = frame.time_s
+
+    def _stand_targets(self, frame: SensorFrame) -> np.ndarray:
+        s = min_jerk((frame.time_s - self._stand_start_s) / self.config.stand_transition_s)
+        return self._stand_from + (STAND_POSE_RAD - self._stand_from) * s
+
+    @property
+    def standing_still(self) -> bool:
+        return self.motion == "stand" and self._stand_settled
+
+    def _start_walk(self, frame: SensorFrame, request: MotionRequest) -> None:
+        if not self.walker.active:
+            self.walker.start(frame.joint_angles_rad, self.odometry.pose)
+        self.motion = "walk"
+        self._walk_request = request
+        if request.kind == "walk":
+            self.walker.set_velocity(request.vx_mps, request.vy_mps, request.vtheta_radps)
+        else:
+            self.walker.set_target(relative_target(self.odometry.pose, request))
+
+    def _start_kick(self, frame: SensorFrame, request: MotionRequest) -> None:
+        self._kick = KeyframePlayer(kick_motion(request.kick_foot, request.kick_style), frame)
+        self.motion = f"kick_{request.kick_style}_{request.kick_foot}"
+
+    # --- requests ---------------------------------------------------------------------------------
+    def _accept(self, frame: SensorFrame, request: MotionRequest, fallen: str) -> None:
+        self.request_id, self.refused, self.clamped = request.request_id, None, ()
+        busy = fallen != "upright" or self.motion.startswith("get_up") or self.motion in ("falling", "fallen")
+        if busy and request.kind != "get_up":
+            self.refused = f"refused: robot is {fallen if fallen != 'upright' else self.motion}"
+            return
+        request, self.clamped, problem = clamp_request(request, self.limits)
+        if problem:
+            self.refused = problem
+            return
+        self.done = False
+        self._pending = None
+        kind = request.kind
+        if kind == "get_up":
+            if fallen in ("fallen_front", "fallen_back"):
+                self.get_up.start(frame, fallen)
+                self.motion = f"get_up_{fallen.removeprefix('fallen_')}"
+            else:
+                self.done = True  # already up
+        elif kind in ("walk", "walk_to", "turn"):
+            if self.motion.startswith("kick"):
+                self._pending = request  # a kick finishes first
+            else:
+                self._start_walk(frame, request)
+        elif kind == "kick":
+            if self.motion == "walk":
+                self.walker.stop()
+                self._pending = request
+            elif not self.motion.startswith("kick"):
+                self._start_kick(frame, request)
+        elif kind in ("stop", "stand"):
+            if self.motion == "walk":
+                self.walker.stop()
+            elif not self.motion.startswith("kick"):
+                self._begin_stand(frame)
+
+    def _update_walk_request(self, request: MotionRequest) -> None:
+        """The same `walk` request id with new velocities steers the running walk."""
+        old = self._walk_request
+        if self.motion != "walk" or request.kind != "walk" or old is None:
+            return
+        if (old.vx_mps, old.vy_mps, old.vtheta_radps) != (request.vx_mps, request.vy_mps, request.vtheta_radps):
+            request, self.clamped, problem = clamp_request(request, self.limits)
+            if not problem:
+                self._walk_request = request
+                self.walker.set_velocity(request.vx_mps, request.vy_mps, request.vtheta_radps)
+
+    # --- the tick ---------------------------------------------------------------------------------
+    def step(self, frame: SensorFrame, request: MotionRequest) -> tuple[ActuatorCommand, MotionStatus]:
+        fallen = self.fall.update(frame) if self.config.detect_falls else "upright"
+        if fallen != "upright" and not self.motion.startswith("get_up"):
+            if self.motion not in ("falling", "fallen"):
+                self.walker.active = False
+                self._kick, self._pending, self.done = None, None, False
+            self.motion = "falling" if fallen == "falling" else "fallen"
+        if request.request_id != self.request_id:
+            self._accept(frame, request, fallen)
+        elif self.refused is None:
+            self._update_walk_request(request)
+        support = None
+        stiffness = np.ones(nao.JOINT_COUNT)
+        head_free = True
+        if self.motion in ("falling", "fallen"):
+            cmd = protective_command(frame)
+            q, stiffness, head_free = cmd.joint_targets_rad, cmd.stiffness, False
+        elif self.motion.startswith("get_up"):
+            cmd = self.get_up.step(frame, fallen)
+            q, stiffness, head_free = cmd.joint_targets_rad, cmd.stiffness, False
+            if self.get_up.finished:
+                self.done = self.get_up.succeeded
+                self.odometry.reset(frame, self.odometry.pose)
+                self._begin_stand(frame)
+        elif self.motion == "walk":
+            out = self.walker.step(frame, self.odometry.pose)
+            q = out.joint_targets_rad
+            support = None if out.swing_side is None else ("right" if out.swing_side == "left" else "left")
+            if out.done:
+                self._walk_request = None
+                self._begin_stand(frame)
+                if self._pending is not None and self._pending.kind == "kick":
+                    self._start_kick(frame, self._pending)
+                    self._pending = None
+                else:
+                    self.done = True
+        elif self.motion.startswith("kick") and self._kick is not None:
+            cmd = self._kick.step(frame)
+            q, stiffness = cmd.joint_targets_rad, cmd.stiffness
+            support = "left" if self.motion.endswith("right") else "right"
+            if self._kick.done(frame.time_s):
+                self._kick = None
+                self._begin_stand(frame)
+                if self._pending is not None:
+                    self._start_walk(frame, self._pending)
+                    self._pending = None
+                else:
+                    self.done = True
+        else:
+            q = self._stand_targets(frame)
+        self._stand_settled = self.motion == "stand" and frame.time_s - self._stand_start_s >= self.config.stand_transition_s
+        if self.motion == "stand" and self._walk_request is None and self._pending is None and self.refused is None:
+            self.done = self.done or self._stand_settled
+        yaw, pitch, sweep = self.head.step(frame, request.head, frame.time_s)
+        if head_free:
+            q = self.head.apply(q, yaw, pitch)
+        odo = self.odometry.update(frame, support)
+        status = MotionStatus(
+            motion=self.motion, done=self.done, fallen=fallen, odometry=odo, request_id=request.request_id,
+            refused=self.refused, clamped=self.clamped, head_yaw_rad=yaw, head_pitch_rad=pitch, sweep_index=sweep,
+        )
+        return ActuatorCommand(nao.clamp_to_limits(q), stiffness), status
