@@ -127,7 +127,7 @@ def _frame(sim, referee: Referee, players) -> "object":
     state = ["INITIAL", "READY", "SET", "PLAYING", "FINISHED"][referee.state]
     half = "1st" if referee.first_half else "2nd"
     text = f"{half} half {state}  cyan {referee.score[0]} : {referee.score[1]} magenta  t={sim.time_s:6.1f}s"
-    cv2.putText(img, text, (10, 24), cv2.FONT_HERSHEY_SIMPLEX, 0.55, (0, 0, 0), 3, cv2.LINE_AA)
+    cv2.rectangle(img, (4, 6), (12 + int(len(text) * 10.5 * 0.55), 32), (20, 20, 20), -1)
     cv2.putText(img, text, (10, 24), cv2.FONT_HERSHEY_SIMPLEX, 0.55, (255, 255, 255), 1, cv2.LINE_AA)
     return img
 

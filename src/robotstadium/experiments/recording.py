@@ -83,7 +83,7 @@ class EpisodeRecorder:
             frame[8:8 + h, -8 - w:-8] = inset
             cv2.rectangle(frame, (VIDEO_SIZE[0] - 9 - w, 7), (VIDEO_SIZE[0] - 8, 8 + h), (255, 255, 255), 1)
         text = f"t={truth.time_s:6.1f}s  state {debug.state}  {debug.motion}"
-        cv2.putText(frame, text, (10, 24), cv2.FONT_HERSHEY_SIMPLEX, 0.6, (0, 0, 0), 3, cv2.LINE_AA)
+        cv2.rectangle(frame, (4, 6), (12 + int(len(text) * 10.5 * 0.6), 32), (20, 20, 20), -1)
         cv2.putText(frame, text, (10, 24), cv2.FONT_HERSHEY_SIMPLEX, 0.6, (255, 255, 255), 1, cv2.LINE_AA)
         return frame
 
