@@ -24,6 +24,17 @@ Action = Callable[[Situation, BehaviorMemory, FieldPlayerConfig, FieldConfig], M
 LEVEL_HEAD = HeadRequest(kind="fixed", yaw_rad=0.0, pitch_rad=0.0)
 
 
+def walk(s: Situation, m: BehaviorMemory, vx: float, vy: float, vtheta: float, look: HeadRequest) -> MotionRequest:
+    """A velocity walk under the current request id, renewed when the motion reports it finished.
+
+    A velocity walk never ends by itself; if the motion says the request is done (a stand came in
+    between, say), the same id would be ignored from then on, so a new one starts the walk again.
+    """
+    if s.motion_finished(m.request_id):
+        m.new_request()
+    return MotionRequest("walk", vx, vy, vtheta, head=look, request_id=m.request_id)
+
+
 def _start_sweep(s: Situation, m: BehaviorMemory, c: FieldPlayerConfig) -> None:
     m.start_phase("sweep", s.time_s)
     m.sweep_target, m.pass_started_s = c.sweep_positions_per_pass, s.time_s
@@ -115,7 +126,7 @@ def act_e5(s, m, c, field) -> MotionRequest:
         return MotionRequest("stand", head=look, request_id=m.request_id)
     if s.pose is None or s.ball_field is None:  # never localised: straight at the ball
         vx, vy, vth = walk_velocities(s.ball_rel, None, c.walk)
-        return MotionRequest("walk", vx, vy, vth, head=look, request_id=m.request_id)
+        return walk(s, m, vx, vy, vth, look)
     robot = (s.pose.x_m, s.pose.y_m)
     target = _approach_target(robot, m.plan_ball, c, field, s.attack_colour) if m.plan_ball else None
     # Replan when the ball has moved away from the plan, or when the plan's end is reached with
@@ -127,7 +138,7 @@ def act_e5(s, m, c, field) -> MotionRequest:
         target = _approach_target(robot, m.plan_ball, c, field, s.attack_colour)
     direction = kick_direction_rad(m.plan_ball, field, s.attack_colour)
     vx, vy, vth = walk_velocities(field_to_robot(s.pose, *target), wrap_rad(direction - s.pose.theta_rad), c.walk)
-    return MotionRequest("walk", vx, vy, vth, head=look, request_id=m.request_id)
+    return walk(s, m, vx, vy, vth, look)
 
 
 def _look_for_first_post(s, m, c, field) -> MotionRequest | None:
@@ -136,7 +147,10 @@ def _look_for_first_post(s, m, c, field) -> MotionRequest | None:
     bearings = {side: wrap_rad(direction_rad((s.pose.x_m, s.pose.y_m), xy) - s.pose.theta_rad)
                 for side, xy in posts.items()}
     first = min(bearings, key=lambda side: abs(bearings[side]))
-    for seen in sorted(s.posts_seen, key=lambda p: abs(wrap_rad(p.bearing_rad - bearings[first]))):
+    # A post labelled as the other side is never taken for the first one; of the rest, the nearest
+    # in bearing to where the first post should be.
+    candidates = [p for p in s.posts_seen if p.side in (first, "unknown")]
+    for seen in sorted(candidates, key=lambda p: abs(wrap_rad(p.bearing_rad - bearings[first]))):
         correction = post_heading_correction_rad(s.pose, posts[first], seen.bearing_rad)
         if abs(correction) < c.max_post_correction_rad:
             m.heading_correction_rad = correction
@@ -176,7 +190,7 @@ def step_to_kick(s, m, c, field) -> MotionRequest:
         goal_point = detour if detour is not None else (stance.x_m, stance.y_m)
         target = field_to_robot(s.pose, *goal_point)
     vx, vy, vth = walk_velocities(target, heading_error, c.walk)
-    return MotionRequest("walk", vx, vy, vth, head=look, request_id=m.request_id)
+    return walk(s, m, vx, vy, vth, look)
 
 
 def act_e6(s, m, c, field) -> MotionRequest:

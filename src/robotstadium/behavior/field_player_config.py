@@ -28,6 +28,8 @@ class FieldPlayerConfig:
     min_post_separation_rad: float = 4.0 * DEG
     turn_timeout_s: float = 8.0
     # The motion's sweep adds the paper's 30 deg of elevation on every second pass by itself.
+    # Pitch 0 sees 1.6 m to the horizon, the second pass (29.5 deg, the neck's limit) 0.5-2.6 m; a
+    # higher first pitch would make the motion's second pass look up instead of down.
     ball_sweep_pitch_rad: float = 0.0
     #: E3: after this many failed passes (both elevations) turn in place, looking at the feet
     ball_passes_before_turn: int = 2
@@ -65,7 +67,7 @@ class FieldPlayerConfig:
     side_kick_ball_y_m: float = 0.0  # between the feet, at the inside of the kicking foot
     fine_position_within_m: float = 0.3  # nearer the stance: steer by the ball percept itself
     post_look_s: float = 0.8  # E6: look for the first post this long before stepping
-    max_post_correction_rad: float = 25.0 * DEG  # larger: the sighting is not that post
+    max_post_correction_rad: float = 15.0 * DEG  # larger: the sighting is not that post
     # --- kick and get-up (E7, E8) ----------------------------------------------------------
     kick_timeout_s: float = 8.0
     kick_retry_s: float = 0.5  # a refused kick is asked again after this

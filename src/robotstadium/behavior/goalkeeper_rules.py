@@ -10,7 +10,7 @@ from __future__ import annotations
 import math
 
 from robotstadium.behavior import head, kick_plan
-from robotstadium.behavior.field_player_actions import LEVEL_HEAD, kick_request, step_to_kick
+from robotstadium.behavior.field_player_actions import LEVEL_HEAD, kick_request, step_to_kick, walk
 from robotstadium.behavior.field_player_guards import (ball_cause, ball_seen_in_state, fallen_cause, pass_done,
                                                        stood_up_cause)
 from robotstadium.behavior.geometry import field_to_robot
@@ -96,7 +96,7 @@ def _walk_to(s: Situation, spot: tuple[float, float], face: float, c: Goalkeeper
     if math.hypot(*target) < c.position_deadband_m and abs(face) < c.face_ball_deadband_rad:
         return MotionRequest("stand", head=look, request_id=m.request_id)
     vx, vy, vth = walk_velocities(target, face, c.common.walk)
-    return MotionRequest("walk", vx, vy, vth, head=look, request_id=m.request_id)
+    return walk(s, m, vx, vy, vth, look)
 
 
 def act(s: Situation, m: BehaviorMemory, c: GoalkeeperConfig, field: FieldConfig) -> MotionRequest:
@@ -123,7 +123,7 @@ def act(s: Situation, m: BehaviorMemory, c: GoalkeeperConfig, field: FieldConfig
         y_max = field.post_centre_y_m
         lateral = field_to_robot(s.pose, s.pose.x_m, min(max(crossing[0], -y_max), y_max))[1]
         vy = max(-c.block_vy_mps, min(c.block_vy_mps, cc.walk.position_gain_per_s * 3.0 * lateral))
-        return MotionRequest("walk", 0.0, vy, 0.0, head=look, request_id=m.request_id)
+        return walk(s, m, 0.0, vy, 0.0, look)
     # G4: step to the ball and kick it towards the opponents' goal, away from one's own.
     if m.phase == "approach" and kick_plan.positioned(s, m, cc, field) is not None:
         m.start_phase("kick", s.time_s)
