@@ -166,3 +166,14 @@ def test_listen_times_out_cleanly_and_rejects_bad_options(app):
     for args in (["--count", "0"], ["--timeout", "-1"], ["--player", "2"], ["--port", "70000"]):
         bad = CliRunner().invoke(app, ["gc", "listen", *args])
         assert bad.exit_code == 2 and bad.stderr.startswith("error:"), args
+
+
+def test_the_real_command_line_has_the_gc_commands(tmp_path):
+    from robotstadium import cli
+
+    cli._register()
+    path = tmp_path / "p.bin"
+    path.write_bytes(hl_packet(state=1))
+    result = CliRunner().invoke(cli.app, ["gc", "decode", str(path), "--json"])
+    assert result.exit_code == 0, result.output
+    assert _last_json(result.stdout)["state_name"] == "READY"

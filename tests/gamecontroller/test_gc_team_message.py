@@ -15,6 +15,7 @@ from robotstadium.gamecontroller.team_message import (
     RoleIntent,
     TeamMessage,
     TeamMessageReceiver,
+    TeamMessageSender,
     decode_team_message,
     encode_team_message,
 )
@@ -127,3 +128,16 @@ def test_fuzz_valid_frames_decode_or_are_refused_for_a_reason(body):
         assert exc.reason == "bad_value"
     else:
         assert encode_team_message(message) == b"RStm\x01" + body
+
+
+def test_sender_stamps_and_limits_the_rate_far_under_1_mbit():
+    sender = TeamMessageSender(team=5, player=3, period_s=0.2)
+    sent = []
+    for tick in range(1000):  # 10 s at 100 Hz
+        data = sender.message_due(tick / 100, TeamMessage(team=0, player=1, role=RoleIntent.SUPPORTER))
+        if data is not None:
+            sent.append(decode_team_message(data))
+    assert len(sent) == 50 and [m.sequence for m in sent[:3]] == [0, 1, 2]
+    assert all((m.team, m.player) == (5, 3) for m in sent)
+    bits_per_s = len(sent) * (TEAM_MESSAGE_SIZE_BYTES + 28) * 8 / 10.0  # with UDP and IP headers
+    assert bits_per_s * 3 < 10_000  # three robots: under 1 % of the rules' 1 Mbit/s

@@ -4,15 +4,16 @@ Layout (little-endian), header `RStm`, version 1:
 `header char[4]` · `version u8` · `team u8` · `player u8` (1-based) · `flags u8` (bit 0 fallen,
 bit 1 pose valid, bit 2 ball valid) · `pose x, y i16 mm` · `theta i16 1e-4 rad` ·
 `ball x, y i16 mm` · `ball age u16 ms` · `role u8` · `time to ball u16 ms` · `sequence u8`.
-At 5 messages per second and three robots a team sends about 2.9 kbit/s, far under the rules'
-1 Mbit/s. Values that do not fit are saturated when encoding (an age of 65.535 s means "old").
+At 5 messages per second and three robots a team sends 2.9 kbit/s (6.2 kbit/s with the UDP and
+IP headers), far under the rules' 1 Mbit/s. Values that do not fit are saturated when encoding
+(an age of 65.535 s means "old").
 """
 
 from __future__ import annotations
 
 import math
 from collections import Counter
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from enum import IntEnum
 from typing import Iterable
 
@@ -148,6 +149,24 @@ def decode_team_message(data: bytes) -> TeamMessage:
         fallen=bool(c.flags & _FALLEN),
         sequence=c.sequence,
     )
+
+
+class TeamMessageSender:
+    """Stamps team, player and sequence on the robot's messages and sends one per period at most."""
+
+    def __init__(self, team: int, player: int, period_s: float = 0.2) -> None:
+        self.team, self.player, self.period_s = team, player, period_s
+        self.sequence = 0
+        self._last_s: float | None = None
+
+    def message_due(self, time_s: float, message: TeamMessage) -> bytes | None:
+        """The bytes to send now (into `ActuatorCommand.send`), or None within the period."""
+        if self._last_s is not None and time_s - self._last_s < self.period_s - 1e-9:  # float ticks
+            return None
+        self._last_s = time_s
+        stamped = replace(message, team=self.team, player=self.player, sequence=self.sequence)
+        self.sequence = (self.sequence + 1) % 256
+        return encode_team_message(stamped)
 
 
 class TeamMessageReceiver:

@@ -179,7 +179,7 @@ class GameStateTracker:
         """The RGrt packet to send now (into `ActuatorCommand.send`), or None: one per period."""
         if not self._state.heard:
             return None
-        if self._last_return_s is not None and time_s - self._last_return_s < self.config.return_period_s:
+        if self._last_return_s is not None and time_s - self._last_return_s < self.config.return_period_s - 1e-9:
             return None
         self._last_return_s = time_s
         return encode_return_data(ReturnData(self.config.team_number, self.config.player_number, message))
