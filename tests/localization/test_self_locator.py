@@ -10,7 +10,7 @@ import pytest
 from robotstadium.localization.self_locator import SelfLocator
 from robotstadium.representations import GoalPercept, GoalPostPercept, Odometry, Percepts, RobotPose
 
-from walk_scenario import compose, pose_error, walk
+from robotstadium.localization.synthetic_walk import compose, pose_error, walk
 
 
 def _run(locator, ticks, kidnap_at_s=None, kidnap_to=None):

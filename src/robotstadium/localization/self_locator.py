@@ -125,10 +125,12 @@ class SelfLocator:
                 delta = pm.odometry_delta(self._odometry, odometry, cfg.motion.max_step_m)
                 pm.apply_motion(self.particles, delta, cfg.motion, self._rng)
             self._odometry = odometry
-        if fallen != self._fallen:  # falling and getting up turn the robot by unknown amounts
+        if (fallen == "upright") != (self._fallen == "upright"):
+            # falling, and getting up again, each turn the robot by an unknown amount
             self._spread(cfg.fall_xy_std_m, cfg.fall_theta_std_rad)
-            self._fallen = fallen
-        fits = [f for frame in frames for f in self._weigh(frame)]
+        self._fallen = fallen
+        # a lying robot's camera looks at the sky or the carpet: its percepts are not trusted
+        fits = [f for frame in frames for f in self._weigh(frame)] if fallen == "upright" else []
         if fits:
             self._after_measurements(float(np.exp(np.mean(np.log(fits)))), frames)
         # weights change only with measurements: between them the same particles form the cluster

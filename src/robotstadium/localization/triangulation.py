@@ -146,22 +146,32 @@ def arc_poses(points: np.ndarray, a: LandmarkSighting, b: LandmarkSighting) -> n
 
 
 def _refine(start: np.ndarray, sightings, config: TriangulationConfig) -> tuple[np.ndarray, np.ndarray]:
-    """Gauss-Newton on (x, y, theta); returns the pose and its covariance."""
+    """Levenberg-Marquardt on (x, y, theta): the pose and its covariance.
+
+    Damped, and a step is kept only when it lowers the cost: with as many measurements as
+    unknowns the problem can be near-singular, and a plain Gauss-Newton step then flies off.
+    """
     p = start.astype(float).copy()
-    eps = np.array([1e-6, 1e-6, 1e-6])
-    cov = np.eye(3)
+    eps = np.full(3, 1e-6)
+    damping = 1e-3
+    cost = float(np.sum(_residuals(p[None], sightings, config) ** 2))
+    normal = np.eye(3)
     for _ in range(config.iterations):
         trial = np.vstack([p, p + np.diag(eps)])
         r = _residuals(trial, sightings, config)
         jac = ((r[1:] - r[0]) / eps[:, None]).T  # (m, 3)
-        normal = jac.T @ jac + 1e-9 * np.eye(3)
-        step = np.linalg.solve(normal, -jac.T @ r[0])
-        p += step
-        p[2] = float(wrap_rad(p[2]))
-        cov = np.linalg.inv(normal)
+        normal = jac.T @ jac
+        step = np.linalg.solve(normal + damping * (np.diag(np.diag(normal)) + 1e-9 * np.eye(3)), -jac.T @ r[0])
+        candidate = p + step
+        candidate[2] = float(wrap_rad(candidate[2]))
+        new_cost = float(np.sum(_residuals(candidate[None], sightings, config) ** 2))
+        if new_cost < cost:
+            p, cost, damping = candidate, new_cost, damping / 10
+        else:
+            damping *= 10
         if np.max(np.abs(step)) < 1e-9:
             break
-    return p, cov
+    return p, np.linalg.pinv(normal)
 
 
 def _resect(poses: np.ndarray, sightings, prior: RobotPose | None, config: TriangulationConfig) -> Triangulation:

@@ -1,4 +1,8 @@
-"""A synthetic walk for the filter tests: true path, drifting odometry, oracle percepts."""
+"""A synthetic walk for the filter tests and the bench: true path, drifting odometry, oracle percepts.
+
+The truth here is made up by the walk itself, not taken from the stadium, so the filter can be
+exercised in milliseconds; the stadium-backed walk is perception-bench's (tools/perception_walk).
+"""
 
 from __future__ import annotations
 
