@@ -31,6 +31,7 @@ class ToyConfig:
     frame_every_ticks: int = 3  # about 30 frames per second
     camera_height_m: float = 0.5
     turn_rate_radps: float = 0.8
+    walk_to_speed_mps: float = 0.08
     sweep_dwell_s: float = 0.25
     kick_duration_s: float = 0.8
     kick_distance_m: float = 2.5
@@ -83,6 +84,7 @@ class ToyWorld:
     _started_s: float = 0.0
     _done: bool = True
     _turned: float = 0.0
+    _walk_to_target: tuple[float, float, float] = (0.0, 0.0, 0.0)
     _head_kind: str = ""
     _sweep_index: int = 0
     _sweep_slot: int = 0
@@ -211,6 +213,20 @@ class ToyWorld:
             return
         if request.kind == "walk":
             self._move_robot(request.vx_mps * dt, request.vy_mps * dt, request.vtheta_radps * dt)
+        elif request.kind == "walk_to" and not self._done:
+            if elapsed == 0.0:  # the target is fixed in the odometry frame when the request starts
+                o = self._odometry
+                tx, ty = robot_to_field(RobotPose(o.x_m, o.y_m, o.theta_rad), request.dx_m, request.dy_m)
+                self._walk_to_target = (tx, ty, o.theta_rad + request.dtheta_rad)
+            o = self._odometry
+            tx, ty, tth = self._walk_to_target
+            rx, ry = field_to_robot(RobotPose(o.x_m, o.y_m, o.theta_rad), tx, ty)
+            rth = wrap_rad(tth - o.theta_rad)
+            dist = math.hypot(rx, ry)
+            step = min(dist, self.config.walk_to_speed_mps * dt)
+            turn = math.copysign(min(abs(rth), self.config.turn_rate_radps * dt), rth)
+            self._move_robot(rx / dist * step if dist > 1e-9 else 0.0, ry / dist * step if dist > 1e-9 else 0.0, turn)
+            self._done = dist < 0.005 and abs(rth) < 0.01
         elif request.kind == "turn" and not self._done:
             step = math.copysign(min(self.config.turn_rate_radps * dt, abs(request.dtheta_rad) - self._turned),
                                  request.dtheta_rad)

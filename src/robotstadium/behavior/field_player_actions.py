@@ -11,6 +11,7 @@ import math
 from typing import Callable
 
 from robotstadium.behavior import head, kick_plan
+from robotstadium.behavior.kick_approach import kick_request, step_to_kick, walk
 from robotstadium.behavior.field_player_config import FieldPlayerConfig
 from robotstadium.behavior.field_player_guards import turn_done
 from robotstadium.behavior.geometry import (direction_rad, detour_waypoint, field_to_robot, kick_direction_rad,
@@ -22,17 +23,6 @@ from robotstadium.representations import HeadRequest, MotionRequest
 
 Action = Callable[[Situation, BehaviorMemory, FieldPlayerConfig, FieldConfig], MotionRequest]
 LEVEL_HEAD = HeadRequest(kind="fixed", yaw_rad=0.0, pitch_rad=0.0)
-
-
-def walk(s: Situation, m: BehaviorMemory, vx: float, vy: float, vtheta: float, look: HeadRequest) -> MotionRequest:
-    """A velocity walk under the current request id, renewed when the motion reports it finished.
-
-    A velocity walk never ends by itself; if the motion says the request is done (a stand came in
-    between, say), the same id would be ignored from then on, so a new one starts the walk again.
-    """
-    if s.motion_finished(m.request_id):
-        m.new_request()
-    return MotionRequest("walk", vx, vy, vtheta, head=look, request_id=m.request_id)
 
 
 def _start_sweep(s: Situation, m: BehaviorMemory, c: FieldPlayerConfig) -> None:
@@ -161,51 +151,12 @@ def _look_for_first_post(s, m, c, field) -> MotionRequest | None:
     return MotionRequest("stand", head=HeadRequest(kind="fixed", yaw_rad=bearings[first]), request_id=m.request_id)
 
 
-def step_to_kick(s, m, c, field) -> MotionRequest:
-    """Turn and step until the ball sits in front of the kicking foot, on the kick line."""
-    look = head.follow_ball(s, m, c)
-    if s.ball_rel is None:
-        return MotionRequest("stand", head=look, request_id=m.request_id)
-    # Well inside the tolerances: stop and stand, so that the swaying walk does not shake the
-    # ball's relative position out of them again; walk again (a new request) once outside them.
-    # Standing always means inside, so T10 follows after the hold time: no dead band.
-    error = kick_plan.tolerance_error(s, m, c, field)
-    if m.settled != (error < (1.0 if m.settled else c.settle_within)):
-        m.settled = not m.settled
-        m.new_request()
-    if m.settled:
-        return MotionRequest("stand", head=look, request_id=m.request_id)
-    want = kick_plan.ball_target(m, c)
-    heading_error = kick_plan.heading_error_rad(s, m, c, field)
-    stance = kick_plan.stance(s, m, c, field)
-    by_ball = (s.ball_rel[0] - want[0], s.ball_rel[1] - want[1])
-    if stance is None or math.hypot(*by_ball) < c.fine_position_within_m:
-        target = by_ball  # close: the ball percept itself is the best reference
-    else:
-        direction = kick_direction_rad(s.ball_field, field, s.attack_colour)
-        detour = None
-        if m.kick_style == "forward":
-            detour = detour_waypoint((s.pose.x_m, s.pose.y_m), s.ball_field, direction, c.approach_behind_m,
-                                     c.detour_radius_m)
-        goal_point = detour if detour is not None else (stance.x_m, stance.y_m)
-        target = field_to_robot(s.pose, *goal_point)
-    vx, vy, vth = walk_velocities(target, heading_error, c.walk)
-    return walk(s, m, vx, vy, vth, look)
-
-
 def act_e6(s, m, c, field) -> MotionRequest:
     if m.phase == "look_post":
         looking = _look_for_first_post(s, m, c, field)
         if looking is not None:
             return looking
     return step_to_kick(s, m, c, field)
-
-
-def kick_request(s, m, c) -> MotionRequest:
-    if s.motion.request_id == m.request_id and s.motion.refused and s.phase_time_s > c.kick_retry_s:
-        m.start_phase(m.phase, s.time_s)  # refused (still stepping, say): ask again with a new id
-    return MotionRequest("kick", kick_foot=m.kick_foot, kick_style=m.kick_style, head=head.follow_ball(s, m, c),
-                         request_id=m.request_id)
 
 
 def act_e7(s, m, c, field) -> MotionRequest:

@@ -65,7 +65,8 @@ class FieldPlayerConfig:
     side_kick_window_rad: float = 20.0 * DEG  # goal direction within 90 +- this: side kick
     side_kick_ball_ahead_m: float = 0.10
     side_kick_ball_y_m: float = 0.0  # between the feet, at the inside of the kicking foot
-    fine_position_within_m: float = 0.3  # nearer the stance: steer by the ball percept itself
+    fine_position_within_m: float = 0.3  # nearer the stance: walk_to steps from the ball percept
+    fine_replan_m: float = 0.04  # the ball this far from where the step plan expects it: replan
     post_look_s: float = 0.8  # E6: look for the first post this long before stepping
     max_post_correction_rad: float = 15.0 * DEG  # larger: the sighting is not that post
     # --- kick and get-up (E7, E8) ----------------------------------------------------------

@@ -10,7 +10,8 @@ from __future__ import annotations
 import math
 
 from robotstadium.behavior import head, kick_plan
-from robotstadium.behavior.field_player_actions import LEVEL_HEAD, kick_request, step_to_kick, walk
+from robotstadium.behavior.field_player_actions import LEVEL_HEAD
+from robotstadium.behavior.kick_approach import kick_request, step_to_kick, walk
 from robotstadium.behavior.field_player_guards import (ball_cause, ball_seen_in_state, fallen_cause, pass_done,
                                                        stood_up_cause)
 from robotstadium.behavior.geometry import field_to_robot

@@ -45,6 +45,10 @@ class BehaviorMemory:
     kick_side_sign: float = 0.0  # side kick: +1 the kick goes to the robot's left, -1 right
     positioned_since_s: float | None = None
     settled: bool = False  # standing still inside the kick tolerances
+    fine_request_id: int = -1  # the walk_to request of the last fine step
+    fine_plan_ball: Point | None = None  # the ball (robot frame) that step was planned on ...
+    fine_plan_odometry: Odometry = field(default_factory=Odometry)  # ... at this odometry
+    fine_target: tuple[float, float, float] = (0.0, 0.0, 0.0)
     plan_ball: Point | None = None  # the ball position the current approach is built on
     replans: int = 0
 

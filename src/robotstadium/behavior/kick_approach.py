@@ -1,0 +1,90 @@
+"""Getting to the ball and kicking it: shared by the field player (E5-E7) and the keeper (G4).
+
+Far from the kick stance the robot walks with velocities, steered every tick towards the stance
+(or a detour around the ball). Near it, it asks the motion for `walk_to` steps: a relative target
+that the walk reaches to a centimetre on odometry, computed from the ball percept itself, so the
+walk's own latency cannot make the last centimetres oscillate. A new step target is asked for when
+the last one is reached outside the tolerances, or when the ball is not where the plan expects it.
+"""
+
+from __future__ import annotations
+
+import math
+
+from robotstadium.behavior import head, kick_plan
+from robotstadium.behavior.field_player_config import FieldPlayerConfig
+from robotstadium.behavior.geometry import carry_point, detour_waypoint, field_to_robot, kick_direction_rad
+from robotstadium.behavior.situation import BehaviorMemory, Situation
+from robotstadium.behavior.walk_control import walk_velocities
+from robotstadium.field import FieldConfig
+from robotstadium.representations import HeadRequest, MotionRequest
+
+
+def walk(s: Situation, m: BehaviorMemory, vx: float, vy: float, vtheta: float, look: HeadRequest) -> MotionRequest:
+    """A velocity walk under the current request id, renewed when the motion reports it finished.
+
+    A velocity walk never ends by itself; if the motion says the request is done (a stand came in
+    between, say), the same id would be ignored from then on, so a new one starts the walk again.
+    """
+    if s.motion_finished(m.request_id):
+        m.new_request()
+    return MotionRequest("walk", vx, vy, vtheta, head=look, request_id=m.request_id)
+
+
+def fine_step_target(s: Situation, m: BehaviorMemory, c: FieldPlayerConfig, field: FieldConfig) -> tuple[float, float, float]:
+    """(dx, dy, dtheta) that puts the ball at the kick spot: after turning by dtheta at (dx, dy)
+    the ball, seen from there, sits at the target. Solved in the robot frame of now."""
+    want = kick_plan.ball_target(m, c)
+    dtheta = kick_plan.heading_error_rad(s, m, c, field)
+    cos, sin = math.cos(dtheta), math.sin(dtheta)
+    bx, by = s.ball_rel
+    return bx - (cos * want[0] - sin * want[1]), by - (sin * want[0] + cos * want[1]), dtheta
+
+
+def _fine_step(s, m, c, field, look: HeadRequest) -> MotionRequest:
+    expected = carry_point(m.fine_plan_ball, m.fine_plan_odometry, s.motion.odometry) if m.fine_plan_ball else None
+    moved = expected is None or math.dist(expected, s.ball_rel) > c.fine_replan_m
+    if moved or s.motion_finished(m.request_id) or m.fine_request_id != m.request_id:
+        m.new_request()
+        m.fine_request_id = m.request_id
+        m.fine_plan_ball, m.fine_plan_odometry = s.ball_rel, s.motion.odometry
+        m.fine_target = fine_step_target(s, m, c, field)
+    dx, dy, dtheta = m.fine_target
+    return MotionRequest("walk_to", dx_m=dx, dy_m=dy, dtheta_rad=dtheta, head=look, request_id=m.request_id)
+
+
+def step_to_kick(s, m, c, field) -> MotionRequest:
+    """Turn and step until the ball sits in front of the kicking foot, on the kick line."""
+    look = head.follow_ball(s, m, c)
+    if s.ball_rel is None:
+        return MotionRequest("stand", head=look, request_id=m.request_id)
+    # Well inside the tolerances: stop and stand, so that a swaying walk does not shake the ball's
+    # relative position out of them again; step again (a new request) once outside them.
+    # Standing always means inside, so T10 follows after the hold time: no dead band.
+    error = kick_plan.tolerance_error(s, m, c, field)
+    if m.settled != (error < (1.0 if m.settled else c.settle_within)):
+        m.settled = not m.settled
+        m.new_request()
+    if m.settled:
+        return MotionRequest("stand", head=look, request_id=m.request_id)
+    want = kick_plan.ball_target(m, c)
+    stance = kick_plan.stance(s, m, c, field)
+    if stance is None or math.hypot(s.ball_rel[0] - want[0], s.ball_rel[1] - want[1]) < c.fine_position_within_m:
+        return _fine_step(s, m, c, field, look)  # close: the ball percept itself is the reference
+    m.fine_plan_ball = None
+    direction = kick_direction_rad(s.ball_field, field, s.attack_colour)
+    detour = None
+    if m.kick_style == "forward":
+        detour = detour_waypoint((s.pose.x_m, s.pose.y_m), s.ball_field, direction, c.approach_behind_m,
+                                 c.detour_radius_m)
+    goal_point = detour if detour is not None else (stance.x_m, stance.y_m)
+    target = field_to_robot(s.pose, *goal_point)
+    vx, vy, vth = walk_velocities(target, kick_plan.heading_error_rad(s, m, c, field), c.walk)
+    return walk(s, m, vx, vy, vth, look)
+
+
+def kick_request(s, m, c) -> MotionRequest:
+    if s.motion.request_id == m.request_id and s.motion.refused and s.phase_time_s > c.kick_retry_s:
+        m.start_phase(m.phase, s.time_s)  # refused (still stepping, say): ask again with a new id
+    return MotionRequest("kick", kick_foot=m.kick_foot, kick_style=m.kick_style, head=head.follow_ball(s, m, c),
+                         request_id=m.request_id)
