@@ -109,6 +109,7 @@ def test_head_relative_and_carried_sightings():
     now = (start[0] + c * 0.3 - s * 0.1, start[1] + s * 0.3 + c * 0.1, start[2] + 0.4)
     carried = carry_sighting(old, then_odo, now_odo)
     fresh = _sight(now, "yellow_right", distance=True)
-    result = triangulate([carried, fresh])
+    prior = RobotPose(now[0] - 0.2, now[1] + 0.2, now[2], 0.5, 0.3, True)  # two triangles fit: a rough prior picks
+    result = triangulate([carried, fresh], prior=prior)
     d, a = _err(result, now)
     assert d < 1e-6 and a < 1e-6
