@@ -204,3 +204,10 @@ def test_return_packets_once_per_period_after_the_first_packet():
     tracker2 = GameStateTracker(TrackerConfig(team_number=5, player_number=2))
     tracker2.feed(PLAYING_3, 10.0)
     assert decode_return_data(tracker2.return_packet_due(10.0)) == ReturnData(5, 2, 2)
+
+
+def test_kick_off_team_not_in_the_packet_is_not_ours():
+    tracker = GameStateTracker(TrackerConfig(team_number=5, player_number=2))
+    assert tracker.feed(_numbered(0, GameState.READY, kick_off_team=0), 1.0)
+    s = tracker.state(1.0)
+    assert s.state == GameState.READY and s.own_kick_off is False and not s.dropped_ball

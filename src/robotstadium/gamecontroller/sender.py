@@ -104,7 +104,8 @@ class PacketBuilder:
                 robot = replace(robot, penalty=Penalty.SUBSTITUTE, goalkeeper=0)
             if (index, number) in penalties:
                 penalty, secs = penalties[(index, number)]
-                robot = replace(robot, penalty=penalty, secs_till_unpenalised=secs)
+                # the field is 8 bits: a longer removal (a service, 60 s, fits) reads as 255 s
+                robot = replace(robot, penalty=penalty, secs_till_unpenalised=max(0, min(255, int(secs))))
             players.append(robot)
         return TeamInfo(
             team_number=self.setup.team_numbers[index],

@@ -127,7 +127,9 @@ class GameStateTracker:
         own_index = next((i for i, t in enumerate(packet.teams) if t.team_number == self.config.team_number), None)
         if own_index is None:
             return "foreign"
-        read = {"state", "secondary_state", "first_half", "kick_off_team"}
+        # the enumerations it acts on; kickOffTeam is a team number, and one not in the packet
+        # (some GameControllers send 0 before the coin toss) is only "not ours"
+        read = {"state", "secondary_state", "first_half"}
         read.add(f"teams[{own_index}].players[{self.config.player_number - 1}].penalty")
         if read.intersection(packet.unknown_fields):
             return "unknown_value"
