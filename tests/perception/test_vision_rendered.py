@@ -119,3 +119,12 @@ def test_beacon_cut_by_the_image_top_is_still_told_apart(sim, table, y_m, theta_
     assert [b.name for b in p.beacons] == [name]
     assert p.beacons[0].distance_m == pytest.approx(1.2, rel=0.05)
     assert not p.posts
+
+
+def test_far_posts_range_from_foot_and_crossbar_top(sim, table):
+    # 5 m away a foot row is 5 % of the range; the crossbar's top as a second row keeps it near 2 %
+    p = _posts(sim, table, -2.0, 0.2, 0.0)
+    assert [q.side for q in p.posts] == ["left", "right"]
+    for post in p.posts:
+        fx, fy = DEFAULT_FIELD.goal_posts("yellow")[post.side]
+        assert post.distance_m == pytest.approx(math.hypot(fx + 2.0, fy - 0.2), rel=0.025)

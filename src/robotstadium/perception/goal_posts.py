@@ -148,6 +148,31 @@ def _foot_visible(labels: np.ndarray, c: PostCandidate) -> bool:
     return bool(2 * np.count_nonzero((below == ct.GREEN) | (below == ct.WHITE)) >= below.size)
 
 
+def _elevation_rad(view: CameraView, u_px: float, v_px: float) -> float:
+    ray = view.ray(u_px, v_px)
+    return math.atan2(float(ray[2]), math.hypot(float(ray[0]), float(ray[1])))
+
+
+def _range_from_foot_and_top(view: CameraView, c: PostCandidate, range_m: float, field: FieldConfig) -> float:
+    """Horizontal range of the post's axis from the camera, fitted to both its foot and its top.
+
+    The foot alone fixes the range from one image row: at 5 m a row is 5 % of it. The crossbar's
+    top (at crossbar height, over the post's axis) is another row whose error is independent, so
+    a least-squares fit of both elevations (a few Gauss-Newton steps) averages the two.
+    """
+    h = float(view.position_m[2])
+    r = field.goal_post_diameter_m / 2.0
+    foot = _elevation_rad(view, c.centre_x_px, c.bottom_px + 0.5)
+    top = _elevation_rad(view, c.centre_x_px, c.top_px - 0.5)
+    d = range_m
+    for _ in range(4):
+        res = np.array([foot - math.atan2(-h, d - r), top - math.atan2(field.goal_crossbar_height_m - h, d)])
+        # derivatives of the predicted elevations with respect to the range
+        jac = np.array([h / ((d - r) ** 2 + h * h), -(field.goal_crossbar_height_m - h) / (d * d + (field.goal_crossbar_height_m - h) ** 2)])
+        d = max(d + float(jac @ res) / float(jac @ jac), 2 * r)
+    return d
+
+
 def _visible_height_m(view: CameraView, c: PostCandidate, horizontal_m: float) -> float:
     """Height on the pole seen at the image's top edge, for a pole at that horizontal distance."""
     ray = view.ray(c.centre_x_px, -0.5)
@@ -183,6 +208,11 @@ def detect_posts(
                         continue  # a goal-coloured blob whose size does not fit a post there
                     if touches_top and _visible_height_m(view, c, np.linalg.norm(horiz)) < field.beacon_height_m / 3 + 0.03:
                         continue  # all we see could be a beacon's lowest segment, its other colours above the image
+                    side = crossbar_side(labels, c, cfg)
+                    if side != "unknown" and not touches_top:
+                        # the crossbar's top is in view too: a second, independent height for the range
+                        reach = _range_from_foot_and_top(view, c, float(np.linalg.norm(horiz)) + radius_m, field)
+                        centre = view.position_m[:2] + reach * horiz / max(np.linalg.norm(horiz), 1e-9)
                     position = (float(centre[0]), float(centre[1]))
                     distance = math.hypot(*position)
             side = crossbar_side(labels, c, cfg)
