@@ -96,12 +96,19 @@ class Player:
         ball_percept = next((p.ball for p in reversed(percepts_now) if p.ball is not None), None)
         self.ball = self.ball_filter.update(frame.time_s, ball_percept, self.pose)
         # behavior: the automaton decides
-        request, _events = self.behavior.step(
-            BehaviorInputs(frame.time_s, percepts, self.pose, self.ball, self.status, self.config.attack)
-        )
+        inputs = BehaviorInputs(frame.time_s, percepts, self.pose, self.ball, self.status, self.config.attack)
+        request = self.decide(frame, inputs)
         # motion: joint targets for this tick; the camera the behavior wants to look through
         command, self.status = self.motion.step(frame, request)
-        return replace(command, cameras=(request.head.camera,))
+        return replace(command, cameras=(request.head.camera,), send=self.outgoing(frame))
+
+    def decide(self, frame: SensorFrame, inputs: BehaviorInputs) -> MotionRequest:
+        """The paper's single-player automaton; a team player puts the game state above it."""
+        request, _events = self.behavior.step(inputs)
+        return request
+
+    def outgoing(self, frame: SensorFrame) -> tuple[bytes, ...]:
+        return ()
 
     @property
     def debug(self) -> PlayerDebug:

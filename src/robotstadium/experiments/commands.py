@@ -124,6 +124,44 @@ def eval_command(
         typer.echo(json.dumps(result))
 
 
+def match(
+    half_s: float = typer.Option(600.0, "--half-s", help="length of each half (simulated seconds)"),
+    seed: int = typer.Option(0, "--seed"),
+    out: Optional[Path] = typer.Option(None, "--out", help="folder for video, events, score"),
+    no_video: bool = typer.Option(False, "--no-video"),
+    json_out: bool = typer.Option(False, "--json"),
+) -> None:
+    """Two teams of three (cyan against magenta), refereed by the simulated GameController."""
+    if not (math.isfinite(half_s) and 1.0 <= half_s <= 3600):
+        _fail(f"--half-s must be in [1, 3600], got {half_s}")
+    from rich.console import Console
+    from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
+
+    from robotstadium.experiments.match import MatchConfig, run_match
+
+    out_dir = out or Path("runs") / ("match-" + time.strftime("%Y%m%d-%H%M%S"))
+    cfg = MatchConfig(half_s=half_s, seed=seed, video=not no_video, out_dir=out_dir)
+    total = 2 * half_s + 60.0
+    try:
+        with Progress(TextColumn("[bold]match"), BarColumn(), TextColumn("{task.fields[score]}  {task.completed:.0f} s sim"),
+                      TimeElapsedColumn(), console=Console(stderr=True), transient=True) as bar:
+            task = bar.add_task("match", total=total, score="0 : 0")
+
+            def on_tick(t: float, score: list[int]) -> None:
+                if int(t * 100) % 100 == 0:
+                    bar.update(task, completed=t, score=f"cyan {score[0]} : {score[1]} magenta")
+
+            summary = run_match(cfg, on_tick)
+    except KeyboardInterrupt:
+        typer.echo(f"interrupted: events and score so far are in {out_dir}", err=True)
+        raise typer.Exit(130)
+    typer.echo(f"{'completed' if summary['completed'] else 'stopped'}: cyan {summary['score'][0]} : "
+               f"{summary['score'][1]} magenta after {summary['sim_time_s']} s simulated, rtf {summary['rtf']}; files in {out_dir}")
+    if json_out:
+        typer.echo(json.dumps(summary))
+
+
 def register(app: typer.Typer) -> None:
     app.command()(run)
     app.command("eval")(eval_command)
+    app.command()(match)

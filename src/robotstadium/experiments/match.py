@@ -71,12 +71,15 @@ def run_match(cfg: MatchConfig, on_tick: Callable[[float, list[int]], None] | No
     wall0 = time.perf_counter()
     n = 2 * cfg.players_per_team
     sim = Simulation(StadiumConfig.for_robots(n, camera_fps=cfg.camera_fps))
-    frames = sim.reset(cfg.seed, start_placements(cfg.players_per_team), ball_xy_m=(0.0, 0.0))
+    placements = start_placements(cfg.players_per_team)
+    frames = sim.reset(cfg.seed, placements, ball_xy_m=(0.0, 0.0))
     setup = MatchSetup(players_per_team=cfg.players_per_team)
     referee = Referee(RefereeConfig(half_s=cfg.half_s, players_per_team=cfg.players_per_team), setup)
     players = [TeamPlayer(TeamPlayerConfig(team_number=setup.team_numbers[r // cfg.players_per_team],
                                            player_number=r % cfg.players_per_team + 1,
-                                           team_index=r // cfg.players_per_team))
+                                           team_index=r // cfg.players_per_team,
+                                           players_per_team=cfg.players_per_team,
+                                           start_pose=(placements[r].x_m, placements[r].y_m, placements[r].theta_rad)))
                for r in range(n)]
     out = Path(cfg.out_dir) if cfg.out_dir else None
     events_file = writer = None
