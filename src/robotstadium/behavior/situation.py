@@ -90,7 +90,9 @@ class Situation:
 
 def _remember_posts(inputs: BehaviorInputs, memory: BehaviorMemory, config: FieldPlayerConfig) -> None:
     now = inputs.time_s
-    for side in [s for s, p in memory.posts.items() if now - p.time_s > config.post_memory_s]:
+    # Forget old posts, and those of the other goal (the teams change ends at half-time).
+    for side in [s for s, p in memory.posts.items()
+                 if now - p.time_s > config.post_memory_s or p.colour != inputs.attack_colour]:
         del memory.posts[side]
     if inputs.percepts is None:
         return
