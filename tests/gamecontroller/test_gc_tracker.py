@@ -211,3 +211,34 @@ def test_kick_off_team_not_in_the_packet_is_not_ours():
     assert tracker.feed(_numbered(0, GameState.READY, kick_off_team=0), 1.0)
     s = tracker.state(1.0)
     assert s.state == GameState.READY and s.own_kick_off is False and not s.dropped_ball
+
+
+def test_fed_from_a_sensor_frame_with_mixed_datagrams():
+    import numpy as np
+
+    from robotstadium import nao
+    from robotstadium.gamecontroller.team_message import TeamMessageReceiver
+    from robotstadium.representations import SensorFrame
+
+    frame = SensorFrame(
+        time_s=3.0,
+        joint_angles_rad=np.zeros(nao.JOINT_COUNT),
+        accelerometer_mps2=np.array([0.0, 0.0, 9.81]),
+        gyro_radps=np.zeros(3),
+        inertial_roll_rad=0.0,
+        inertial_pitch_rad=0.0,
+        foot_pressure_n=np.zeros(8),
+        received=(
+            encode_team_message(TeamMessage(team=5, player=1)),
+            PLAYING_3,
+            encode_return_data(ReturnData(5, 3)),
+            PLAYING_3[:100],
+        ),
+    )
+    tracker = GameStateTracker(TrackerConfig(team_number=5, player_number=2))
+    mates = TeamMessageReceiver(team=5, own_player=2, teammates=(1, 2, 3))
+    assert tracker.feed_many(frame.received, frame.time_s) == 1
+    assert [m.player for m in mates.feed_many(frame.received, frame.time_s)] == [1]
+    assert tracker.state(frame.time_s).state_name == "PLAYING"
+    assert tracker.ignored_not_gc == 2 and tracker.rejections == {"bad_length": 1}
+    assert mates.ignored_not_team == 3 and sum(mates.rejections.values()) == 0
