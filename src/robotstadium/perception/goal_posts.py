@@ -88,22 +88,24 @@ def _runs(hit: np.ndarray, max_gap: int) -> list[tuple[int, int]]:
 def find_candidates(labels: np.ndarray, rows: np.ndarray, colour: str, cfg: GoalPostConfig) -> list[PostCandidate]:
     """Runs of goal colour in the band `rows` (from band_rows), grown along their columns."""
     height, width = labels.shape
-    band = labels[rows, np.arange(width)[None, :]] == GOAL_COLOURS[colour]
-    hit = band.sum(axis=0) >= cfg.column_fill * rows.shape[0]
+    code = GOAL_COLOURS[colour]
+    band = labels[rows, np.arange(width)[None, :]] == code
+    hit = np.count_nonzero(band, axis=0) >= cfg.column_fill * rows.shape[0]
+    if not hit.any():
+        return []
     out = []
     for u0, u1 in _runs(hit, cfg.max_gap_px):
         if u1 - u0 + 1 < cfg.min_width_px:
             continue
-        centre_row = int(np.median(rows[rows.shape[0] // 2, u0 : u1 + 1]))
-        strip = (labels[:, u0 : u1 + 1] == GOAL_COLOURS[colour]).mean(axis=1) >= cfg.row_fill
+        centre_row = int(rows[rows.shape[0] // 2, (u0 + u1) // 2])
+        strip = np.count_nonzero(labels[:, u0 : u1 + 1] == code, axis=1) >= cfg.row_fill * (u1 - u0 + 1)
         if not strip[centre_row]:
             continue
-        top = centre_row
-        while top > 0 and strip[top - 1]:
-            top -= 1
-        bottom = centre_row
-        while bottom < height - 1 and strip[bottom + 1]:
-            bottom += 1
+        # the run of goal-coloured rows through the band row: the post's extent
+        above = np.flatnonzero(~strip[:centre_row])
+        below = np.flatnonzero(~strip[centre_row:])
+        top = int(above[-1]) + 1 if above.size else 0
+        bottom = centre_row + int(below[0]) - 1 if below.size else height - 1
         out.append(PostCandidate(colour, u0, u1, top, bottom, float(centre_row)))
     return out
 
