@@ -77,3 +77,20 @@ def test_vision_is_the_default_provider_and_oracle_needs_one(tmp_path):
 
     with pytest.raises(ColourTableError, match="missing.npz"):
         make_percept_provider(PerceptionConfig(table_path=str(tmp_path / "missing.npz")))
+
+
+def test_any_image_and_any_posture_gives_percepts_not_exceptions(table):
+    from robotstadium import nao
+
+    rng = np.random.default_rng(7)
+    for k in range(40):
+        q = rng.uniform(nao.JOINT_LOWER_RAD, nao.JOINT_UPPER_RAD)
+        # blocks of random colour: runs and blobs of every class, unlike pixel noise
+        pixels = np.kron(rng.integers(0, 256, (12, 16, 3)), np.ones((10, 10, 1))).astype(np.uint8)
+        frame = SensorFrame(0.0, q, np.zeros(3), np.zeros(3), float(rng.uniform(-3, 3)), float(rng.uniform(-3, 3)),
+                            np.zeros(8), {})
+        camera = ("CameraTop", "CameraBottom")[k % 2]
+        p = perceive(CameraImage(camera, pixels, 0.0, q), frame, table)
+        assert p.camera == camera
+        assert all(np.isfinite(post.bearing_rad) for post in p.posts)
+        assert p.ball is None or np.isfinite(p.ball.x_m)
