@@ -116,19 +116,19 @@ def arc_viewpoints(a: LandmarkSighting, b: LandmarkSighting, samples: int) -> np
 
 
 def _residuals(params: np.ndarray, sightings: Sequence[LandmarkSighting], config: TriangulationConfig) -> np.ndarray:
-    """Whitened residuals of poses (k, 3) against every measurement: (k, m)."""
+    """Whitened residuals of poses (k, 3) against every measurement: (k, m), all sightings at once."""
+    marks = np.array([(s.x_m, s.y_m, *s.viewpoint_xy_m, s.bearing_rad) for s in sightings])
     x, y, th = params[:, 0:1], params[:, 1:2], params[:, 2:3]
-    cols = []
-    for s in sightings:
-        vx, vy = s.viewpoint_xy_m
-        px = x + np.cos(th) * vx - np.sin(th) * vy
-        py = y + np.sin(th) * vx + np.cos(th) * vy
-        predicted = np.arctan2(s.y_m - py, s.x_m - px) - th
-        cols.append(wrap_rad(predicted - s.bearing_rad) / config.bearing_std_rad)
-        if s.distance_m is not None:
-            dist = np.hypot(s.x_m - x, s.y_m - y)
-            cols.append((dist - s.distance_m) / (config.distance_std_rel * max(s.distance_m, 0.1)))
-    return np.concatenate(cols, axis=1)
+    c, s_ = np.cos(th), np.sin(th)
+    px = x + c * marks[:, 2] - s_ * marks[:, 3]
+    py = y + s_ * marks[:, 2] + c * marks[:, 3]
+    bearing = wrap_rad(np.arctan2(marks[:, 1] - py, marks[:, 0] - px) - th - marks[:, 4]) / config.bearing_std_rad
+    ranged = [i for i, s in enumerate(sightings) if s.distance_m is not None]
+    if not ranged:
+        return bearing
+    measured = np.array([sightings[i].distance_m for i in ranged])
+    dist = np.hypot(marks[ranged, 0] - x, marks[ranged, 1] - y)
+    return np.concatenate([bearing, (dist - measured) / (config.distance_std_rel * np.maximum(measured, 0.1))], axis=1)
 
 
 def arc_poses(points: np.ndarray, a: LandmarkSighting, b: LandmarkSighting) -> np.ndarray:
@@ -166,11 +166,14 @@ def _refine(start: np.ndarray, sightings, config: TriangulationConfig) -> tuple[
         candidate[2] = float(wrap_rad(candidate[2]))
         new_cost = float(np.sum(_residuals(candidate[None], sightings, config) ** 2))
         if new_cost < cost:
+            converged = cost - new_cost < 1e-8 * (1.0 + cost) or np.max(np.abs(step)) < 1e-7
             p, cost, damping = candidate, new_cost, damping / 10
+            if converged:
+                break
         else:
             damping *= 10
-        if np.max(np.abs(step)) < 1e-9:
-            break
+            if damping > 1e6:
+                break
     return p, np.linalg.pinv(normal)
 
 
