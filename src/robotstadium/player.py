@@ -66,10 +66,13 @@ def make_triangulator(field: FieldConfig):
 
 
 class Player:
-    def __init__(self, config: PlayerConfig = PlayerConfig(), field: FieldConfig = DEFAULT_FIELD) -> None:
+    def __init__(self, config: PlayerConfig = PlayerConfig(), field: FieldConfig = DEFAULT_FIELD,
+                 perceptor=None) -> None:
+        """`perceptor(frame, camera) -> Percepts | None`: the real vision unless a test injects
+        another provider (an oracle, for testing the behavior in isolation)."""
         self.config = config
         self.field = field
-        self.perceptor = Perceptor()
+        self.perceptor = perceptor if perceptor is not None else Perceptor()
         self.self_locator = SelfLocator(field_config=field)
         self.ball_filter = BallFilter()
         self.behavior = FieldPlayerBehavior(field=field, triangulator=make_triangulator(field))
