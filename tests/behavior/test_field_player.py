@@ -125,10 +125,11 @@ def test_ball_lost_during_the_walk_goes_back_to_search():
 
 
 def test_side_kick_when_the_goal_is_ninety_degrees_off():
-    world = ToyWorld(RobotPose(1.7, 0.9, -math.pi / 2 - 0.2), (1.7, 0.5))
+    world = ToyWorld(RobotPose(1.7, 0.9, -math.pi / 2 - 0.2), (1.7, 0.6))  # close: T7, no walk first
     behavior = FieldPlayerBehavior()
     run(world, behavior, lambda w, b: len(w.kicks) > 0, max_time_s=30.0)
     kick = world.kicks[0]
+    assert [r.event for r in behavior.log if r.event in ("T6", "T7")] == ["T7"]
     assert kick.style == "side" and kick.foot == "right" and kick.hit
     _assert_kicks_toward_goal(world)
 

@@ -24,6 +24,8 @@ class WalkControlConfig:
     face_target_beyond_m: float = 0.5  # farther than this: face the target and walk forwards
     walk_heading_gate_rad: float = math.radians(35.0)  # forward speed fades to 0 at this error
     slow_down_within_m: float = 0.4  # forward speed ramps down inside this distance
+    #: at the full turn rate the forward speed is cut by this fraction: fast curves topple a Nao
+    turn_slowdown: float = 0.5
 
 
 def _clip(value: float, low: float, high: float) -> float:
@@ -41,11 +43,12 @@ def walk_velocities(target: Point, final_heading_rad: float | None, config: Walk
         vtheta = _clip(config.turn_gain_per_s * bearing, -turn_max, turn_max)
         facing = max(0.0, 1.0 - abs(bearing) / config.walk_heading_gate_rad)
         ramp = min(1.0, distance / config.slow_down_within_m)
-        vx = config.max_vx_mps * facing * ramp
+        vx = config.max_vx_mps * facing * ramp * (1.0 - config.turn_slowdown * abs(vtheta) / turn_max)
         vy = _clip(config.position_gain_per_s * ty, -config.max_vy_mps, config.max_vy_mps) * facing
         return vx, vy, vtheta
-    # Fine positioning: every axis at once, proportional and clipped.
-    vx = _clip(config.position_gain_per_s * tx, -config.max_back_vx_mps, config.max_vx_mps)
-    vy = _clip(config.position_gain_per_s * ty, -config.max_vy_mps, config.max_vy_mps)
+    # Fine positioning: every axis at once, proportional and clipped; a large turn first.
     vtheta = _clip(config.turn_gain_per_s * wrap_rad(final_heading_rad), -turn_max, turn_max)
+    slow = 1.0 - config.turn_slowdown * abs(vtheta) / turn_max
+    vx = _clip(config.position_gain_per_s * tx, -config.max_back_vx_mps, config.max_vx_mps) * slow
+    vy = _clip(config.position_gain_per_s * ty, -config.max_vy_mps, config.max_vy_mps) * slow
     return vx, vy, vtheta
