@@ -63,9 +63,6 @@ class AutomatonTable:
         return sorted(((s, e, t) for (s, e), t in self.transitions.items()),
                       key=lambda edge: (state_rank[edge[0]], event_rank[edge[1]]))
 
-    def events_from(self, state: str) -> tuple[str, ...]:
-        return tuple(e for s, e, _ in self.edges() if s == state)
-
     def reachable(self, start: str | None = None) -> frozenset[str]:
         """The states reachable from `start` (the initial state by default), breadth first."""
         start = self.initial if start is None else start
