@@ -55,3 +55,12 @@ def test_self_loop_re_enters_the_state():
     fsm.fire("T1", 3.0)
     assert fsm.state == "E1" and fsm.entered_at_s == 3.0
     assert fsm.can_fire("T2") and not fsm.can_fire("T3")
+
+
+def test_the_engine_docstring_example_runs():
+    import doctest
+
+    import robotstadium.behavior.fsm as fsm_module
+
+    result = doctest.testmod(fsm_module)
+    assert result.attempted == 5 and result.failed == 0

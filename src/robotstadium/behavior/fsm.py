@@ -4,6 +4,17 @@ The paper defines its automaton as a 4-tuple (states, events, transition functio
 `AutomatonTable` is exactly that tuple plus the meaning of every state and event, so the robot, the
 diagrams (`diagram.py`) and the tests all read the same object. `Automaton` walks the table: it has
 no I/O and no clock of its own, the caller passes the time with every event.
+
+>>> from robotstadium.behavior.field_player_table import FIELD_PLAYER_TABLE
+>>> fsm = Automaton(FIELD_PLAYER_TABLE)
+>>> fsm.fire("T2", time_s=1.5, cause={"posts": "both"})
+'E2'
+>>> fsm.log[-1].to_json()
+{'time_s': 1.5, 'from': 'E1', 'event': 'T2', 'to': 'E2', 'cause': {'posts': 'both'}}
+>>> fsm.fire("T9", time_s=2.0)
+Traceback (most recent call last):
+    ...
+robotstadium.behavior.fsm.UndefinedTransitionError: event T9 is not defined in state E2 of the field_player automaton
 """
 
 from __future__ import annotations
