@@ -35,6 +35,7 @@ class GoalPostConfig:
     min_height_to_width: float = 2.0  # posts are tall; a crossbar seen in the band is not
     crossbar_rows: int = 3  # rows at the post's top searched for the crossbar
     crossbar_min_px: int = 3  # the crossbar must run at least this far beside the post
+    crossbar_min_cut_px: int = 8  # ... and this far when the post is cut by the image's side border
     width_tolerance: float = 0.5  # measured width may differ from the foot-distance width by this share
 
 
@@ -120,9 +121,13 @@ def _is_stacked(labels: np.ndarray, c: PostCandidate) -> bool:
     return False
 
 
-def crossbar_side(labels: np.ndarray, c: PostCandidate, cfg: GoalPostConfig) -> str:
+def crossbar_side(labels: np.ndarray, c: PostCandidate, cfg: GoalPostConfig, cut_side: bool = False) -> str:
     """'left' when the crossbar leaves the top of the post to the right (the post is the goal's
-    left one, seen from the field), 'right' for the opposite, 'unknown' when no crossbar is seen."""
+    left one, seen from the field), 'right' for the opposite, 'unknown' when no crossbar is seen.
+
+    The crossbar overhangs each post's outer side by its radius: that stub is at most about a
+    post's width, so the crossbar must reach further than that. A post cut by the image's side
+    border may have its real crossbar beyond the border: only a long reach inwards counts then."""
     code = GOAL_COLOURS[c.colour]
     height, width = labels.shape
     reach_left = reach_right = 0
@@ -137,7 +142,10 @@ def crossbar_side(labels: np.ndarray, c: PostCandidate, cfg: GoalPostConfig) -> 
             u += 1
         reach_right = max(reach_right, u - c.right_px - 1)
     longer, shorter = max(reach_left, reach_right), min(reach_left, reach_right)
-    if longer < max(cfg.crossbar_min_px, c.width_px // 2) or longer < 2 * shorter:
+    needed = max(cfg.crossbar_min_px, c.width_px + 1)
+    if cut_side:
+        needed = max(needed, cfg.crossbar_min_cut_px, 2 * c.width_px)
+    if longer < needed or longer < 2 * shorter:
         return "unknown"
     return "left" if reach_right > reach_left else "right"
 
@@ -155,7 +163,7 @@ def _elevation_rad(view: CameraView, u_px: float, v_px: float) -> float:
     return math.atan2(float(ray[2]), math.hypot(float(ray[0]), float(ray[1])))
 
 
-def _range_from_foot_and_top(view: CameraView, c: PostCandidate, range_m: float, field: FieldConfig) -> float:
+def _range_from_foot_and_top(view: CameraView, c: PostCandidate, u_px: float, range_m: float, field: FieldConfig) -> float:
     """Horizontal range of the post's axis from the camera, fitted to both its foot and its top.
 
     The foot alone fixes the range from one image row: at 5 m a row is 5 % of it. The crossbar's
@@ -164,8 +172,8 @@ def _range_from_foot_and_top(view: CameraView, c: PostCandidate, range_m: float,
     """
     h = float(view.position_m[2])
     r = field.goal_post_diameter_m / 2.0
-    foot = _elevation_rad(view, c.centre_x_px, c.bottom_px + 0.5)
-    top = _elevation_rad(view, c.centre_x_px, c.top_px - 0.5)
+    foot = _elevation_rad(view, u_px, c.bottom_px + 0.5)
+    top = _elevation_rad(view, u_px, c.top_px - 0.5)
     d = range_m
     for _ in range(4):
         res = np.array([foot - math.atan2(-h, d - r), top - math.atan2(field.goal_crossbar_height_m - h, d)])
@@ -182,48 +190,66 @@ def _visible_height_m(view: CameraView, c: PostCandidate, horizontal_m: float) -
     return float(view.position_m[2] + ray[2] * horizontal_m / max(run, 1e-9))
 
 
+def _measure(labels: np.ndarray, view: CameraView, field: FieldConfig, cfg: GoalPostConfig, c: PostCandidate):
+    """(axis column, side, distance, position) of a candidate, or None when it is no post."""
+    width = labels.shape[1]
+    touches_top = c.top_px == 0
+    # a post cut by the left or right border: only its inner edge is where it seems
+    cut_side = c.left_px == 0 or c.right_px == width - 1
+    if c.height_px < cfg.min_height_to_width * c.width_px and not touches_top:
+        return None
+    if _is_stacked(labels, c):
+        return None
+    side = crossbar_side(labels, c, cfg, cut_side)
+    centre_x, distance, position = c.centre_x_px, None, None
+    if not _foot_visible(labels, c):
+        return centre_x, side, distance, position
+    ground = view.intersect_height(centre_x, c.bottom_px + 0.5, 0.0)
+    if ground is None:
+        return centre_x, side, distance, position
+    range_m = float(np.linalg.norm(ground[:2] - view.position_m[:2]))
+    expected_w = view.focal_px * field.goal_post_diameter_m / max(range_m, 1e-3)
+    slack = cfg.width_tolerance * expected_w + 1.5
+    if c.width_px > expected_w + slack or (not cut_side and c.width_px < expected_w - slack):
+        return None  # a goal-coloured blob whose size does not fit a post there
+    if touches_top and _visible_height_m(view, c, range_m) < field.beacon_height_m / 3 + 0.03:
+        return None  # all we see could be a beacon's lowest segment, its other colours above the image
+    if cut_side and c.width_px < expected_w:
+        centre_x = c.right_px + 0.5 - expected_w / 2 if c.left_px == 0 else c.left_px - 0.5 + expected_w / 2
+        ground = view.intersect_height(centre_x, c.bottom_px + 0.5, 0.0)
+        if ground is None:
+            return None
+    horiz = ground[:2] - view.position_m[:2]
+    direction = horiz / max(float(np.linalg.norm(horiz)), 1e-9)
+    # the foot pixel is the post's front face: its axis lies one radius further
+    reach = float(np.linalg.norm(horiz)) + field.goal_post_diameter_m / 2.0
+    if side != "unknown" and not touches_top:
+        # the crossbar's top is in view too: a second, independent row for the range
+        reach = _range_from_foot_and_top(view, c, centre_x, reach, field)
+    centre = view.position_m[:2] + reach * direction
+    position = (float(centre[0]), float(centre[1]))
+    return centre_x, side, math.hypot(*position), position
+
+
 def detect_posts(
     labels: np.ndarray, view: CameraView, field: FieldConfig, cfg: GoalPostConfig = GoalPostConfig(),
     head_yaw_rad: float = 0.0, head_pitch_rad: float = 0.0,
 ) -> tuple[GoalPostPercept, ...]:
     """Every goal post in a segmented image, left to right, yellow then blue."""
-    radius_m = field.goal_post_diameter_m / 2.0
     percepts: list[GoalPostPercept] = []
     rows = band_rows(view, labels.shape[1], labels.shape[0], cfg.band_height_px)
     for colour in GOAL_COLOURS:
         found = []
         for c in find_candidates(labels, rows, colour, cfg):
-            touches_top = c.top_px == 0
-            if c.height_px < cfg.min_height_to_width * c.width_px and not touches_top:
+            measured = _measure(labels, view, field, cfg, c)
+            if measured is None:
                 continue
-            if _is_stacked(labels, c):
-                continue
-            distance = position = None
-            if _foot_visible(labels, c):
-                ground = view.intersect_height(c.centre_x_px, c.bottom_px + 0.5, 0.0)
-                if ground is not None:
-                    # the foot pixel is the post's front face: its centre lies one radius further
-                    horiz = ground[:2] - view.position_m[:2]
-                    centre = ground[:2] + radius_m * horiz / max(np.linalg.norm(horiz), 1e-9)
-                    expected_w = view.focal_px * field.goal_post_diameter_m / max(np.linalg.norm(horiz), 1e-3)
-                    if abs(c.width_px - expected_w) > cfg.width_tolerance * expected_w + 1.5:
-                        continue  # a goal-coloured blob whose size does not fit a post there
-                    if touches_top and _visible_height_m(view, c, np.linalg.norm(horiz)) < field.beacon_height_m / 3 + 0.03:
-                        continue  # all we see could be a beacon's lowest segment, its other colours above the image
-                    side = crossbar_side(labels, c, cfg)
-                    if side != "unknown" and not touches_top:
-                        # the crossbar's top is in view too: a second, independent height for the range
-                        reach = _range_from_foot_and_top(view, c, float(np.linalg.norm(horiz)) + radius_m, field)
-                        centre = view.position_m[:2] + reach * horiz / max(np.linalg.norm(horiz), 1e-9)
-                    position = (float(centre[0]), float(centre[1]))
-                    distance = math.hypot(*position)
-            side = crossbar_side(labels, c, cfg)
-            bearing = view.bearing_rad(c.centre_x_px, c.band_row_px)
-            found.append((c, side, bearing, distance, position))
+            centre_x, side, distance, position = measured
+            found.append((c, side, view.bearing_rad(centre_x, c.band_row_px), distance, position, centre_x))
         found = _resolve_sides(found)
-        for c, side, bearing, distance, position in found:
+        for c, side, bearing, distance, position, centre_x in found:
             percepts.append(GoalPostPercept(
-                colour=colour, side=side, bearing_rad=bearing, image_x_px=c.centre_x_px, distance_m=distance,
+                colour=colour, side=side, bearing_rad=bearing, image_x_px=centre_x, distance_m=distance,
                 head_yaw_rad=head_yaw_rad, head_pitch_rad=head_pitch_rad, image_top_px=c.top_px,
                 image_bottom_px=c.bottom_px, width_px=c.width_px, position_m=position,
             ))

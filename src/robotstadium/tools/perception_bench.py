@@ -64,7 +64,8 @@ def sample_scene(rng: np.random.Generator, k: int, cfg: BenchConfig):
         yaw, pitch = rng.uniform(-1.6, 1.6), rng.uniform(-0.3, 0.5)
     d = rng.uniform(*cfg.ball_range_m)
     a = theta + yaw + rng.uniform(-0.45, 0.45)
-    ball = (float(np.clip(x + d * math.cos(a), -3.4, 3.4)), float(np.clip(y + d * math.sin(a), -2.4, 2.4)))
+    # on the carpet but never inside a goal, where the net would throw it out
+    ball = (float(np.clip(x + d * math.cos(a), -2.95, 2.95)), float(np.clip(y + d * math.sin(a), -2.4, 2.4)))
     places = [Placement(x, y, theta)]
     for _ in range(cfg.robots - 1):
         while True:
