@@ -121,9 +121,9 @@ def act_e5(s, m, c, field) -> MotionRequest:
     target = _approach_target(robot, m.plan_ball, c, field, s.attack_colour) if m.plan_ball else None
     # Replan when the ball has moved away from the plan, or when the plan's end is reached with
     # the ball still not at the feet (it crept on while the robot walked).
-    if target is None or math.dist(m.plan_ball, s.ball_field) > c.replan_distance_m \
-            or math.dist(robot, target) < c.replan_arrived_m:
-        m.replans += m.plan_ball is not None and math.dist(m.plan_ball, s.ball_field) > 1e-3
+    moved = target is not None and math.dist(m.plan_ball, s.ball_field) > c.replan_distance_m
+    if target is None or moved or math.dist(robot, target) < c.replan_arrived_m:
+        m.replans += moved  # counted: the ball was moved (or rolled) away from the plan
         m.plan_ball = s.ball_field
         target = _approach_target(robot, m.plan_ball, c, field, s.attack_colour)
     direction = kick_direction_rad(m.plan_ball, field, s.attack_colour)
