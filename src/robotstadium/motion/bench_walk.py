@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import math
 import statistics
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 from robotstadium.stadium.simulation import Perturbation, Placement, Simulation, StadiumConfig  # isort: skip
@@ -37,6 +37,7 @@ class WalkTrial:
     duration_s: float  # from the request to done (or to the fall)
     heading_error_rad: float  # final heading minus the requested one (ground truth)
     odometry_error_m: float  # |odometry - truth| displacement at the end
+    steady_speed_mps: float = 0.0  # over the middle half of the distance (no start, no stop)
 
     @property
     def speed_mps(self) -> float:
@@ -56,16 +57,22 @@ def run_request(sim: Simulation, seed: int, request: MotionRequest, config: Walk
     stand = MotionRequest(kind="stand", request_id=0)
     for _ in range(int(config.stand_s / sim.config.control_timestep_s)):
         command, _ = engine.step(frame, stand)
-        frame = sim.step([command])[0]
+        frame = sim.step([replace(command, cameras=())])[0]  # no images: nothing here looks
     t0 = sim.truth().robots[0]
     odo0 = engine.odometry.pose
     start_s, fell, done = frame.time_s, False, False
+    c, s = math.cos(t0.theta_rad), math.sin(t0.theta_rad)
+    quarter = config.distance_m / 4 if request.kind == "walk_to" else math.inf
+    crossed: list[float] = []  # times at which a quarter and three quarters of the way were passed
     while frame.time_s - start_s < config.timeout_s:
         command, status = engine.step(frame, request)
-        frame = sim.step([command])[0]
+        frame = sim.step([replace(command, cameras=())])[0]
         if video is not None:
             video.capture(sim)
         truth = sim.truth().robots[0]
+        along_now = c * (truth.x_m - t0.x_m) + s * (truth.y_m - t0.y_m)
+        if len(crossed) < 2 and along_now >= quarter * (1 + 2 * len(crossed)):
+            crossed.append(frame.time_s)
         if not truth.upright or truth.body_on_ground or status.fallen != "upright":
             fell = True
             break
@@ -74,13 +81,13 @@ def run_request(sim: Simulation, seed: int, request: MotionRequest, config: Walk
             break
     t1 = sim.truth().robots[0]
     dx, dy = t1.x_m - t0.x_m, t1.y_m - t0.y_m
-    c, s = math.cos(t0.theta_rad), math.sin(t0.theta_rad)
     along, lateral = c * dx + s * dy, -s * dx + c * dy
     odo = engine.odometry.pose.relative_to(odo0)
     wanted = request.dtheta_rad if request.kind in ("walk_to", "turn") else 0.0
     heading_error = (t1.theta_rad - t0.theta_rad - wanted + math.pi) % (2 * math.pi) - math.pi
+    steady = 2 * quarter / (crossed[1] - crossed[0]) if len(crossed) == 2 and crossed[1] > crossed[0] else 0.0
     return WalkTrial(seed, fell, done, along, lateral, frame.time_s - start_s, heading_error,
-                     math.hypot(odo.x_m - along, odo.y_m - lateral))
+                     math.hypot(odo.x_m - along, odo.y_m - lateral), steady)
 
 
 def walk_trial(seed: int, config: WalkTrialConfig = WalkTrialConfig(), engine_config: EngineConfig = EngineConfig(),
@@ -111,7 +118,8 @@ def bench_walk(trials: int = 20, seed: int = 0, out_dir: Path | None = None, log
         trial = walk_trial(seed * 1000 + i, config, engine_config, video)
         if video is not None:
             video.close()
-        log(f"walk #{i}: {trial.distance_m:.2f} m in {trial.duration_s:.1f} s ({trial.speed_mps:.3f} m/s), "
+        log(f"walk #{i}: {trial.distance_m:.2f} m in {trial.duration_s:.1f} s ({trial.speed_mps:.3f} m/s, "
+            f"{trial.steady_speed_mps:.3f} m/s in the middle), "
             f"heading {math.degrees(trial.heading_error_rad):+.1f} deg, odometry error {trial.odometry_error_m:.3f} m"
             f"{' FELL' if trial.fell else ''}")
         walks.append(trial)
@@ -126,6 +134,7 @@ def bench_walk(trials: int = 20, seed: int = 0, out_dir: Path | None = None, log
         "walk_trials": len(walks),
         "walk_falls": sum(t.fell for t in walks),
         "walk_speed_mps": round(statistics.median([t.speed_mps for t in upright]), 3) if upright else 0.0,
+        "walk_speed_steady_mps": round(statistics.median([t.steady_speed_mps for t in upright]), 3) if upright else 0.0,
         "walk_distance_m_median": round(statistics.median([t.distance_m for t in walks]), 3),
         "walk_heading_error_deg_max": round(max(abs(math.degrees(t.heading_error_rad)) for t in walks), 2),
         "walk_odometry_error_m_max": round(max(t.odometry_error_m for t in walks), 3),

@@ -21,12 +21,21 @@ class TimelineConfig:
     zmp_inward_m: float = 0.005  # towards the other foot: less sway, margin on the outer edge
     step_height_m: float = 0.022
     final_shift_s: float = 0.30  # terminal double support back to the middle of the feet
+    # "cosine" peaks at 1.57 d/T against min-jerk's 1.88 d/T (the swing hip nearer its 6.4
+    # rad/s), but its acceleration jumps at lift-off and touch-down: over 6 perturbed 2 m walks
+    # it drifted 0.2-0.3 m sideways and up to 6 deg, min-jerk 0.05 m and 2 deg.
+    swing_profile: str = "min_jerk"
 
 
 def min_jerk(fraction: float) -> float:
     """0..1 with zero velocity and acceleration at both ends."""
     s = min(1.0, max(0.0, fraction))
     return s * s * s * (10.0 - 15.0 * s + 6.0 * s * s)
+
+
+def cosine_ease(fraction: float) -> float:
+    s = min(1.0, max(0.0, fraction))
+    return 0.5 * (1.0 - math.cos(math.pi * s))
 
 
 def zmp_point(foot: Pose2D, side: str, config: TimelineConfig) -> np.ndarray:
@@ -116,7 +125,8 @@ class Timeline:
             swinging = None
         else:
             phase = (t_s - ts.swing_start_s) / ts.single_support_s
-            swing = interpolate_pose(st.swing_from, st.swing_to, min_jerk(phase))
+            ease = cosine_ease(phase) if self.config.swing_profile == "cosine" else min_jerk(phase)
+            swing = interpolate_pose(st.swing_from, st.swing_to, ease)
             lift = self.config.step_height_m * 0.5 * (1.0 - math.cos(2.0 * math.pi * min(1.0, phase)))
             swinging = st.swing_side
         if st.swing_side == "left":
