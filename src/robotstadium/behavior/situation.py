@@ -111,6 +111,9 @@ def _remember_posts(inputs: BehaviorInputs, memory: BehaviorMemory, config: Fiel
             side = "left" if gap > 0 else "right"
             if side != known_side:
                 labelled.append((side, unknown[0]))
+    for goal in inputs.percepts.goals:  # both posts in one image: perception has told them apart
+        if goal.colour == inputs.attack_colour:
+            labelled += [("left", goal.left), ("right", goal.right)]
     for side, p in labelled:
         memory.posts[side] = RememberedPost(side, p.colour, p.bearing_rad, p.distance_m, p.head_yaw_rad,
                                             p.head_pitch_rad, odometry, now)
