@@ -49,3 +49,9 @@ def test_bench_prints_its_figures_as_the_last_line(runner, tmp_path):
     assert figures["samples"] == 3
     assert len((tmp_path / "samples.jsonl").read_text().splitlines()) == 3
     assert list(tmp_path.glob("sample_*.png"))
+
+
+@pytest.mark.parametrize("option, value", [("--samples", "0"), ("--walks", "-1"), ("--pixel-noise", "100")])
+def test_bench_rejects_bad_options(runner, tmp_path, option, value):
+    res = runner.invoke(cli.app, ["perception-bench", "--out", str(tmp_path), option, value])
+    assert res.exit_code == 2 and f"error: {option}" in res.stderr

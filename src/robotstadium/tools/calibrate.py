@@ -32,6 +32,8 @@ class CalibrationConfig:
     head_pitch_deg: tuple[float, float] = (-35.0, 29.0)
     min_count: int = 1
     min_share: float = 0.6
+    noisy_copies: int = 2  # per rendered image, with Gaussian pixel noise of this std (0-255 scale)
+    pixel_noise_std: float = 6.0
     look_at_ball_share: float = 0.5  # images aimed at the ball, so that orange is well sampled
     #: carpet pixels this unsaturated (min/max channel) are painted line, not grass
     line_min_whiteness: float = 0.6
@@ -104,9 +106,16 @@ def collect_counts(
         truth = painted_lines_as_white(
             rgb, label_map[sim.render_camera(0, config.camera, segmentation=True)], config.line_min_whiteness
         )
-        p = (rgb >> (8 - ct.TABLE_BITS)).astype(np.int64)
-        cell = (p[..., 0] << (2 * ct.TABLE_BITS)) | (p[..., 1] << ct.TABLE_BITS) | p[..., 2]
-        counts += np.bincount((cell * classes + truth).ravel(), minlength=counts.size)
+        # the rendered image and noisy copies of it: a real sensor's noise (and any the stadium may
+        # add) moves colours around their rendered value, so the table must cover that neighbourhood
+        for copy in range(1 + config.noisy_copies):
+            pixels = rgb
+            if copy:
+                noise = rng.normal(0.0, config.pixel_noise_std, rgb.shape)
+                pixels = np.clip(rgb + noise.round(), 0, 255).astype(np.uint8)
+            p = (pixels >> (8 - ct.TABLE_BITS)).astype(np.int64)
+            cell = (p[..., 0] << (2 * ct.TABLE_BITS)) | (p[..., 1] << ct.TABLE_BITS) | p[..., 2]
+            counts += np.bincount((cell * classes + truth).ravel(), minlength=counts.size)
         if progress is not None:
             progress(k + 1)
     return counts.reshape(_LEVELS, _LEVELS, _LEVELS, classes)

@@ -12,7 +12,7 @@ from __future__ import annotations
 import json
 import math
 import time
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, replace
 from pathlib import Path
 from typing import Callable
 
@@ -37,6 +37,7 @@ class BenchConfig:
     settle_ticks: int = 10  # 0.1 s: the servos reach the head angles, the body comes to rest
     robots: int = 3  # the camera robot and two others that may hide the ball or posts
     ball_range_m: tuple[float, float] = (0.25, 3.2)
+    pixel_noise_std: float = 0.0  # Gaussian noise added to every pixel (0-255 scale)
     walks: int = 3  # filter runs: about 6 s of computing each
     walk_duration_s: float = 10.0
 
@@ -81,6 +82,7 @@ def run_bench(cfg: BenchConfig, table: ct.ColourTable, out: Path, progress: Call
 
     sim = Simulation(StadiumConfig.for_robots(cfg.robots))
     rng = np.random.default_rng(cfg.seed)
+    noise_rng = np.random.default_rng([cfg.seed, 17])
     rows = []
     idle = ActuatorCommand(STAND_POSE_RAD, np.ones(len(STAND_POSE_RAD)), cameras=())
     pictures_left = cfg.pictures
@@ -96,6 +98,9 @@ def run_bench(cfg: BenchConfig, table: ct.ColourTable, out: Path, progress: Call
                 sim.step([hold, *others])
             frame = sim.step([ActuatorCommand(q, np.ones(len(q)), cameras=("CameraTop",)), *others])[0]
             image = frame.images["CameraTop"]
+            if cfg.pixel_noise_std > 0:  # a sensor's noise, which the stadium's renderer does not add
+                noise = noise_rng.normal(0.0, cfg.pixel_noise_std, image.pixels_rgb.shape).round()
+                image = replace(image, pixels_rgb=np.clip(image.pixels_rgb + noise, 0, 255).astype(np.uint8))
             # the camera pose (localization's forward kinematics) is timed apart from the vision
             t0 = time.perf_counter()
             view = camera_view(image, frame.inertial_roll_rad, frame.inertial_pitch_rad)
@@ -132,5 +137,6 @@ def run_bench(cfg: BenchConfig, table: ct.ColourTable, out: Path, progress: Call
     else:
         figures["filter_error_note"] = "no walks run (--walks 0)"
     figures["table"] = table.source
+    figures["pixel_noise_std"] = cfg.pixel_noise_std
     (out / "figures.json").write_text(json.dumps(figures, indent=2))
     return figures
