@@ -55,3 +55,13 @@ def test_bench_prints_its_figures_as_the_last_line(runner, tmp_path):
 def test_bench_rejects_bad_options(runner, tmp_path, option, value):
     res = runner.invoke(cli.app, ["perception-bench", "--out", str(tmp_path), option, value])
     assert res.exit_code == 2 and f"error: {option}" in res.stderr
+
+
+def test_perception_view_writes_the_picture_and_percepts(runner, tmp_path):
+    res = runner.invoke(cli.app, ["perception-view", "--out", str(tmp_path), "--x", "0.5", "--json"])
+    assert res.exit_code == 0, res.output
+    percepts = json.loads(res.stdout.strip().splitlines()[-1])
+    assert [(p["colour"], p["side"]) for p in percepts["posts"]] == [("yellow", "left"), ("yellow", "right")]
+    assert (tmp_path / "perception.png").stat().st_size > 0
+    bad = runner.invoke(cli.app, ["perception-view", "--out", str(tmp_path), "--x", "9"])
+    assert bad.exit_code == 2 and "error: placement" in bad.stderr

@@ -5,6 +5,7 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
+import numpy as np
 import typer
 
 
@@ -98,6 +99,60 @@ def perception_bench_command(
         typer.echo(json.dumps(figures))
 
 
+def perception_view_command(
+    out: Path = typer.Option(Path("runs/perception-view"), "--out", help="folder for the picture and percepts"),
+    x: float = typer.Option(0.0, "--x", help="robot x (m)"),
+    y: float = typer.Option(0.0, "--y", help="robot y (m)"),
+    theta_deg: float = typer.Option(0.0, "--theta-deg", help="robot heading (deg)"),
+    ball_x: float = typer.Option(1.0, "--ball-x", help="ball x (m)"),
+    ball_y: float = typer.Option(0.0, "--ball-y", help="ball y (m)"),
+    yaw_deg: float = typer.Option(0.0, "--yaw-deg", help="HeadYaw (deg)"),
+    pitch_deg: float = typer.Option(0.0, "--pitch-deg", help="HeadPitch (deg)"),
+    camera: str = typer.Option("CameraTop", "--camera"),
+    json_out: bool = typer.Option(False, "--json", help="print the percepts as one JSON object, last line"),
+) -> None:
+    """One camera image of a posed robot, segmented, with what the vision finds drawn on it."""
+    import dataclasses
+    import math
+
+    from robotstadium import nao
+    from robotstadium.motion.poses import STAND_POSE_RAD
+    from robotstadium.perception import colour_table as ct
+    from robotstadium.perception.perceptor import perceive_image
+    from robotstadium.representations import CameraImage, SensorFrame
+    from robotstadium.tools.perception_scoring import write_picture
+
+    if camera not in nao.CAMERA_NAMES:
+        _error(f"--camera must be one of {', '.join(nao.CAMERA_NAMES)}, got {camera!r}")
+    q = STAND_POSE_RAD.copy()
+    q[nao.JOINT_INDEX["HeadYaw"]], q[nao.JOINT_INDEX["HeadPitch"]] = math.radians(yaw_deg), math.radians(pitch_deg)
+    bad = (q < nao.JOINT_LOWER_RAD) | (q > nao.JOINT_UPPER_RAD)
+    if bad.any():
+        name = nao.JOINT_NAMES[int(np.flatnonzero(bad)[0])]
+        _error(f"{name} angle is outside its limits")
+    from robotstadium.stadium.simulation import Placement, Simulation
+
+    sim = Simulation()
+    try:
+        sim.reset(seed=0, placements=[Placement(x, y, math.radians(theta_deg))], ball_xy_m=(ball_x, ball_y), joint_angles_rad=q)
+    except ValueError as exc:
+        _error(str(exc))
+    me = sim.truth().robots[0]
+    image = CameraImage(camera, sim.render_camera(0, camera), 0.0, q)
+    frame = SensorFrame(0.0, q, np.array([0.0, 0.0, 9.81]), np.zeros(3), me.roll_rad, me.pitch_rad, np.zeros(8), {camera: image})
+    result = perceive_image(image, frame, ct.load_default_table())
+    out.mkdir(parents=True, exist_ok=True)
+    write_picture(out / "perception.png", image.pixels_rgb, result)
+    percepts = dataclasses.asdict(result.percepts)
+    (out / "percepts.json").write_text(json.dumps(percepts, indent=2))
+    p = result.percepts
+    typer.echo(f"posts {[(q.colour, q.side, round(q.distance_m or 0, 2)) for q in p.posts]}  beacons {[b.name for b in p.beacons]}  "
+               f"ball {None if p.ball is None else (round(p.ball.x_m, 3), round(p.ball.y_m, 3))}  -> {out / 'perception.png'}")
+    if json_out:
+        typer.echo(json.dumps(percepts))
+
+
 def register(app: typer.Typer) -> None:
     app.command("calibrate")(calibrate_command)
     app.command("perception-bench")(perception_bench_command)
+    app.command("perception-view")(perception_view_command)
