@@ -26,3 +26,14 @@ def test_turn_of_90_degrees_ends_within_5_degrees():
     assert trial.done
     assert abs(math.degrees(trial.heading_error_rad)) <= 5.0
     assert math.hypot(trial.distance_m, trial.lateral_m) < 0.1  # in place
+
+
+def test_side_steps_reach_a_lateral_target():
+    from robotstadium.motion.bench_walk import make_simulation, run_request
+    from robotstadium.representations import MotionRequest
+
+    request = MotionRequest(kind="walk_to", dy_m=0.12, request_id=1)
+    trial = run_request(make_simulation(3), 3, request, WalkTrialConfig(timeout_s=12.0))
+    assert not trial.fell and trial.done
+    assert trial.lateral_m == pytest.approx(0.12, abs=0.05)
+    assert abs(trial.distance_m) < 0.05

@@ -62,7 +62,7 @@ def interpolate_pose(a: Pose2D, b: Pose2D, fraction: float) -> Pose2D:
 class StepLimits:
     forward_m: float = 0.08  # per step: 0.2 m/s at 0.4 s steps (0.10 slipped and spun the support foot)
     backward_m: float = 0.05
-    side_m: float = 0.05  # an opening sideways step
+    side_m: float = 0.03  # an opening sideways step (0.05 rolled a perturbed robot 25 deg and fell)
     turn_rad: float = math.radians(20.0)  # an opening turn step
     closing_turn_rad: float = math.radians(6.0)  # a closing step may toe in this much (heading fixes)
     speed_change_m: float = 0.04  # largest change of sx from one step to the next (no jerky starts)
