@@ -7,6 +7,7 @@ import math
 import numpy as np
 import pytest
 
+from robotstadium.localization.oracle import OracleConfig
 from robotstadium.localization.self_locator import SelfLocator
 from robotstadium.representations import GoalPercept, GoalPostPercept, Odometry, Percepts, RobotPose
 
@@ -85,3 +86,13 @@ def test_empty_frames_and_no_odometry_are_harmless():
     locator = SelfLocator(seed=3, initial_pose=RobotPose(1.0, 1.0, 1.0, 0.05, 0.05, True))
     pose = locator.update(None, (Percepts(0.0, "CameraTop"),))
     assert pose.x_m == pytest.approx(1.0, abs=0.1) and pose.valid
+
+
+def test_false_posts_missed_detections_and_unknown_sides_still_converge():
+    # 5 % of frames with a made-up post of any colour and side: 2.5 times the vision's allowance
+    noisy = OracleConfig(detection_probability=0.8, side_known_probability=0.5, false_post_probability=0.05)
+    locator = SelfLocator(seed=6)
+    errors = _run(locator, walk(6, duration_s=15.0, start=(-0.5, 0.8, -0.4), percept_every=2, dt_s=0.02, oracle=noisy))
+    late = errors[errors[:, 0] >= 8.0]
+    assert np.median(late[:, 1]) < 0.15
+    assert np.median(late[:, 2]) < math.radians(5)

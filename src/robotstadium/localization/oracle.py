@@ -36,6 +36,10 @@ class OracleConfig:
     ball_distance_std_rel: float = 0.03
     detection_probability: float = 1.0
     side_known_probability: float = 1.0  # otherwise the post's side is "unknown"
+    #: per frame: a post of either colour at a random column (a shirt, a beacon's segment read as
+    #: a post), and a ball on a random ground pixel (a robot's orange part, a reflection)
+    false_post_probability: float = 0.0
+    false_ball_probability: float = 0.0
     max_landmark_distance_m: float = 7.0
     max_ball_distance_m: float = 4.0
     band_half_height_px: float = 4.0  # the scan band, 5-11 pixels high at the image centre
@@ -85,6 +89,12 @@ class OraclePerceptProvider:
             else:
                 beacons.append(BeaconPercept(mark.name, bearing, u, distance))
         ball = None if ball_xy_m is None else self._ball(pose, robot_xy_theta, ball_xy_m)
+        if self._rng.random() < cfg.false_post_probability:
+            u = self._rng.uniform(0, pose.width_px - 1)
+            colour, side = self._rng.choice(["yellow", "blue"]), self._rng.choice(["left", "right", "unknown"])
+            posts.append(GoalPostPercept(str(colour), str(side), cg.pixel_bearing_rad(pose, u), u))
+        if self._rng.random() < cfg.false_ball_probability:
+            ball = self._false_ball(pose) or ball
         yaw = float(joint_angles_rad[nao.JOINT_INDEX["HeadYaw"]])
         pitch = float(joint_angles_rad[nao.JOINT_INDEX["HeadPitch"]])
         return Percepts(time_s, cfg.camera, tuple(posts), tuple(beacons), ball, yaw, pitch)
@@ -118,6 +128,13 @@ class OraclePerceptProvider:
         if cg.in_image(pose, foot):
             distance = math.hypot(lx, ly) * (1.0 + self._rng.normal(0.0, cfg.distance_std_rel))
         return float(u), float(bearing), distance
+
+    def _false_ball(self, pose: cg.CameraPose) -> BallPercept | None:
+        u, v = self._rng.uniform(0, pose.width_px - 1), self._rng.uniform(0, pose.height_px - 1)
+        ground = cg.pixel_to_ground(pose, u, v, self.field.ball.radius_m)
+        if ground is None:
+            return None
+        return BallPercept(float(ground[0]), float(ground[1]), u, v, 3.0, math.atan2(ground[1], ground[0]))
 
     def _ball(self, pose: cg.CameraPose, robot, ball_xy_m) -> BallPercept | None:
         cfg = self.config

@@ -51,11 +51,11 @@ class SelfLocatorConfig:
     roughen_xy_m: float = 0.005  # jitter after resampling, against particle depletion
     roughen_theta_rad: float = 0.005
     alpha_slow: float = 0.02  # running averages of the measurement fit (augmented MCL)
-    alpha_fast: float = 0.3
+    alpha_fast: float = 0.1  # slow enough that one frame with a false post is not a kidnap
     #: the fit a well-localised robot gets (per landmark, 0..1): a filter lost from the start has
     #: never known a good fit, so its long average alone would not call for injection
     fit_expected: float = 0.3
-    max_inject_fraction: float = 0.3
+    max_inject_fraction: float = 0.2
     min_inject_fraction: float = 0.1  # below this the fit's ups and downs are noise, not a kidnap
     inject_xy_std_m: float = 0.10
     inject_theta_std_rad: float = 0.08
@@ -131,11 +131,18 @@ class SelfLocator:
         self._fallen = fallen
         # a lying robot's camera looks at the sky or the carpet: its percepts are not trusted
         fits = [f for frame in frames for f in self._weigh(frame)] if fallen == "upright" else []
+        self._keep_on_carpet()
         if fits:
             self._after_measurements(float(np.exp(np.mean(np.log(fits)))), frames)
         # weights change only with measurements: between them the same particles form the cluster
         self._pose = self._estimate(recluster=bool(fits))
         return self._pose
+
+    def _keep_on_carpet(self) -> None:
+        """A robot is never off the carpet: particles pushed there (drift, a wild injection) stop at its edge."""
+        hx, hy = self.field.carpet_length_m / 2, self.field.carpet_width_m / 2
+        np.clip(self.particles[:, 0], -hx, hx, out=self.particles[:, 0])
+        np.clip(self.particles[:, 1], -hy, hy, out=self.particles[:, 1])
 
     def _spread(self, xy_std: float, th_std: float) -> None:
         n = len(self.particles)
