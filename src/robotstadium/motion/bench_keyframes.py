@@ -93,8 +93,8 @@ def kick_trial(sim: Simulation, foot: KickFoot, style: KickStyle, seed: int,
     return KickTrial(foot, style, seed, math.hypot(b.x_m - ball0[0], b.y_m - ball0[1]), b.y_m - ball0[1], fell)
 
 
-def _median(values: list[float]) -> float:
-    return float(statistics.median(values)) if values else float("nan")
+def _median(values: list[float]) -> float | None:
+    return round(float(statistics.median(values)), 3) if values else None
 
 
 def bench_keyframes(out_dir: Path | None = None, seed: int = 0,
@@ -129,21 +129,23 @@ def bench_keyframes(out_dir: Path | None = None, seed: int = 0,
     latencies = [t.latency_s for ts in falls.values() for t in ts if math.isfinite(t.latency_s)]
     missed = sum(1 for ts in falls.values() for t in ts if t.fell_side is not None and not math.isfinite(t.latency_s))
     return {
-        "kick_distance_m_right": round(_median([t.distance_m for t in kicks["right"]]), 3),
-        "kick_distance_m_left": round(_median([t.distance_m for t in kicks["left"]]), 3),
-        "kick_distance_m_side": round(_median([t.distance_m for t in kicks["side"]]), 3),
+        "kick_distance_m_right": _median([t.distance_m for t in kicks["right"]]),
+        "kick_distance_m_left": _median([t.distance_m for t in kicks["left"]]),
+        "kick_distance_m_side": _median([t.distance_m for t in kicks["side"]]),
         "kick_falls": sum(t.fell for ts in kicks.values() for t in ts),
         "kick_trials": sum(len(ts) for ts in kicks.values()),
         "getup_success_front": _fraction([t.stood_up for t in falls["front"]]),
         "getup_success_back": _fraction([t.stood_up for t in falls["back"]]),
-        "fall_detect_latency_s": round(max(latencies), 3) if latencies and not missed else float("inf"),
+        # null when nothing was measured; a fall never detected makes the worst case unbounded (null too,
+        # with falls_undetected saying how many)
+        "fall_detect_latency_s": round(max(latencies), 3) if latencies and not missed else None,
         "falls_undetected": missed,
         "falls_wrong_side": sum(1 for ts in falls.values() for t in ts if t.fell_side and t.detected_as != f"fallen_{t.fell_side}"),
     }
 
 
-def _fraction(flags: list[bool]) -> float:
-    return round(sum(flags) / len(flags), 3) if flags else float("nan")
+def _fraction(flags: list[bool]) -> float | None:
+    return round(sum(flags) / len(flags), 3) if flags else None
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -27,7 +27,7 @@ from robotstadium.representations import ActuatorCommand, FallState, SensorFrame
 
 @dataclass(frozen=True)
 class GetUpConfig:
-    roll_over_when_front: bool = False  # True: the paper's way (roll onto the back, then stand up)
+    roll_over_when_front: bool = True  # the paper's way: roll onto the back, then the back get-up
     max_attempts: int = 4
     settle_s: float = 0.3  # lie still this long before starting (the bounce after the impact)
     upright_wait_s: float = 0.6  # after the motion, time for the detector to confirm "upright"
