@@ -7,12 +7,12 @@ import math
 import numpy as np
 import pytest
 
-from robotstadium.localization.ball_filter import BallFilter
+from robotstadium.localization.ball_filter import DEFAULT_BALL_FILTER, BallFilter
 from robotstadium.localization.frames import field_to_robot, robot_to_field
 from robotstadium.representations import BallPercept, RobotPose
 
 ROBOT = RobotPose(-1.0, -0.5, 0.4, 0.03, 0.02, True)
-DECEL = 0.6
+DECEL = DEFAULT_BALL_FILTER.deceleration_mps2
 
 
 def _true_roll(p0, v0, t):

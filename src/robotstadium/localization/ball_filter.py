@@ -1,7 +1,7 @@
 """BallFilter: a Kalman filter on the ball's field position and velocity, provides BallEstimate.
 
-The ball rolls on carpet: it decelerates at a nearly constant rate (SPEC 4a measured about
-0.6 m/s^2) until it stops, so the prediction removes that much speed each step and never turns
+The ball rolls on carpet: it decelerates at a nearly constant rate until it stops (SPEC 4a's
+feasibility model gave about 0.6 m/s^2; this stadium's ball, measured rolling, 0.41), so the prediction removes that much speed each step and never turns
 the velocity round; a constant-velocity model would let a kicked ball roll for ever.
 
 Observations are the vision's robot-frame ground position of the ball and the robot's pose. The
@@ -26,7 +26,9 @@ _H = np.hstack([np.eye(2), np.zeros((2, 2))])
 
 @dataclass(frozen=True)
 class BallFilterConfig:
-    deceleration_mps2: float = 0.6  # rolling friction on the carpet (SPEC 4a)
+    #: rolling friction on the carpet: 0.41-0.42 m/s^2 measured on the stadium's ball between 0.5
+    #: and 1.5 s after a push at 1.5-2 m/s (a calibration, as one would on a real carpet)
+    deceleration_mps2: float = 0.42
     accel_noise_mps2: float = 0.5  # what the model misses: bumps, spin, feet touching it
     range_std_m: float = 0.02  # at the feet
     range_std_rel: float = 0.05  # grows with distance (the issue's 5 % target)

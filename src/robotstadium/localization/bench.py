@@ -15,7 +15,7 @@ import time
 
 import numpy as np
 
-from robotstadium.localization.ball_filter import BallFilter
+from robotstadium.localization.ball_filter import DEFAULT_BALL_FILTER, BallFilter
 from robotstadium.localization.landmarks import sightings_from_percepts
 from robotstadium.localization.oracle import OraclePerceptProvider, head_joint_angles
 from robotstadium.localization.self_locator import SelfLocator
@@ -97,7 +97,7 @@ def ball_figures() -> dict:
     errors, delays = [], []
     for trial in range(20):
         v0 = rng.uniform(0.6, 1.6)
-        ball, decel = BallFilter(), 0.6
+        ball, decel = BallFilter(), DEFAULT_BALL_FILTER.deceleration_mps2
         for k in range(31):  # one second at 30 Hz of a ball rolling away from the robot
             t = k / 30
             x = 0.3 + v0 * t - 0.5 * decel * t * t
