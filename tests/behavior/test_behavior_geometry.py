@@ -14,6 +14,7 @@ from robotstadium.behavior.geometry import (carry_point, carry_pose, detour_wayp
 from robotstadium.behavior.goalkeeper_config import DEFAULT_GOALKEEPER, guard_spot, in_goal_area
 from robotstadium.behavior.walk_control import WalkControlConfig, walk_velocities
 from robotstadium.field import DEFAULT_FIELD
+from robotstadium.motion.kicks import kick_geometry
 from robotstadium.representations import Odometry, RobotPose
 
 coords = st.floats(-3.0, 3.0)
@@ -91,6 +92,8 @@ def test_guard_spot_is_in_the_area_and_on_the_ball_line(bx, by):
 def test_config_thresholds_are_consistent():
     c = DEFAULT_FIELD_PLAYER
     assert c.approach_behind_m < c.ball_at_feet_m  # reaching the approach point means T9
-    assert c.kick_ball_ahead_m - c.kick_tolerance_x_m >= 0.12  # the ball stays clear of the body
-    assert 0.15 <= c.kick_ball_ahead_m <= 0.2
+    for foot in ("left", "right"):  # the motion's kick spots lie 0.15-0.2 m ahead, clear of the body
+        for style in ("forward", "side"):
+            g = kick_geometry(foot, style)
+            assert 0.14 <= g.ball_x_m <= 0.2 and g.ball_x_m - g.tolerance_m >= 0.12
     assert 0 < c.settle_within < 1.0

@@ -54,17 +54,14 @@ class FieldPlayerConfig:
     # --- approach and kick stance (E5, E6) -------------------------------------------------
     approach_behind_m: float = 0.25  # E5 walks to this far behind the ball, on the kick line
     detour_radius_m: float = 0.35  # pass the ball at this distance when on its goal side
-    kick_ball_ahead_m: float = 0.17  # forward kick: ball 0.15-0.2 m ahead of the torso
-    kick_foot_offset_y_m: float = nao.HIP_OFFSET_Y_M  # in front of the kicking foot
-    kick_tolerance_x_m: float = 0.03
-    kick_tolerance_y_m: float = 0.025
-    kick_heading_tolerance_rad: float = 10.0 * DEG
+    #: where the ball must lie for each kick, and how precisely, is motion.kicks.kick_geometry;
+    #: T10 wants it within this fraction of the kick's own tolerance
+    kick_tolerance_scale: float = 1.0
+    kick_heading_tolerance_rad: float = 7.0 * DEG  # 3 m away: 0.37 m off, inside the posts
     positioned_hold_s: float = 0.2  # inside the tolerances this long: T10
     settle_within: float = 0.7  # stop walking inside 0.7 x the tolerances (walk again beyond 1 x)
     side_kick_enabled: bool = True
     side_kick_window_rad: float = 20.0 * DEG  # goal direction within 90 +- this: side kick
-    side_kick_ball_ahead_m: float = 0.10
-    side_kick_ball_y_m: float = 0.0  # between the feet, at the inside of the kicking foot
     fine_position_within_m: float = 0.3  # nearer the stance: walk_to steps from the ball percept
     fine_replan_m: float = 0.04  # the ball this far from where the step plan expects it: replan
     post_look_s: float = 0.8  # E6: look for the first post this long before stepping

@@ -1,7 +1,8 @@
 """The kick: which style and foot, where the ball must sit, and the stance that puts it there.
 
-The kick direction is from the ball to the goal centre (geometry.kick_direction_rad). A forward
-kick faces that direction with the ball in front of the kicking foot; when the goal lies about
+The kick direction is from the ball to the goal centre (geometry.kick_direction_rad). Where the
+ball must lie for each kick, and where it then goes, is the motion layer's `kick_geometry`. A
+forward kick faces the kick direction with the ball in front of the kicking foot; when the goal lies about
 90 deg to the side as the robot arrives at the ball, the side kick with the inside of the foot
 saves the turn (paper V.A.4).
 """
@@ -14,6 +15,7 @@ from robotstadium.behavior.field_player_config import FieldPlayerConfig
 from robotstadium.behavior.geometry import Point, kick_direction_rad, kick_stance, wrap_rad
 from robotstadium.behavior.situation import BehaviorMemory, Situation
 from robotstadium.field import FieldConfig
+from robotstadium.motion.kicks import kick_geometry
 from robotstadium.representations import RobotPose
 
 
@@ -35,17 +37,20 @@ def choose_foot(style: str, side_sign: float, ball_rel: Point | None) -> str:
     return "left" if ball_rel is not None and ball_rel[1] > 0 else "right"
 
 
+def _geometry(m: BehaviorMemory):
+    # The motion layer owns its kicks, so it says where the ball must lie for each of them.
+    return kick_geometry(m.kick_foot, m.kick_style)
+
+
 def ball_target(m: BehaviorMemory, c: FieldPlayerConfig) -> Point:
     """Where the ball must be, robot frame, for the planned kick."""
-    if m.kick_style == "side":
-        return (c.side_kick_ball_ahead_m, m.kick_side_sign * c.side_kick_ball_y_m)
-    sign = 1.0 if m.kick_foot == "left" else -1.0
-    return (c.kick_ball_ahead_m, sign * c.kick_foot_offset_y_m)
+    g = _geometry(m)
+    return (g.ball_x_m, g.ball_y_m)
 
 
 def heading_offset_rad(m: BehaviorMemory) -> float:
-    """Robot heading minus kick direction at the stance."""
-    return -m.kick_side_sign * math.pi / 2 if m.kick_style == "side" else 0.0
+    """Robot heading minus kick direction at the stance: the kick's own direction, negated."""
+    return -_geometry(m).direction_rad
 
 
 def stance(s: Situation, m: BehaviorMemory, c: FieldPlayerConfig, field: FieldConfig) -> RobotPose | None:
@@ -69,14 +74,15 @@ def tolerance_error(s: Situation, m: BehaviorMemory, c: FieldPlayerConfig, field
     if s.ball_rel is None:
         return math.inf
     target = ball_target(m, c)
-    return max(abs(s.ball_rel[0] - target[0]) / c.kick_tolerance_x_m,
-               abs(s.ball_rel[1] - target[1]) / c.kick_tolerance_y_m,
+    tolerance_m = _geometry(m).tolerance_m * c.kick_tolerance_scale
+    return max(math.dist(s.ball_rel, target) / tolerance_m,
                abs(heading_error_rad(s, m, c, field)) / c.kick_heading_tolerance_rad)
 
 
 def positioned(s: Situation, m: BehaviorMemory, c: FieldPlayerConfig, field: FieldConfig) -> float | None:
-    """The heading error once the ball has sat inside the kick tolerances for the hold time."""
-    if tolerance_error(s, m, c, field) >= 1.0:
+    """The heading error once the ball has sat inside the kick tolerances for the hold time,
+    with the robot standing still: the last steps of a walk would move the ball off the spot."""
+    if not (m.settled and s.motion_finished(m.request_id)) or tolerance_error(s, m, c, field) >= 1.0:
         m.positioned_since_s = None
         return None
     if m.positioned_since_s is None:
