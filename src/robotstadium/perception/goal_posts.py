@@ -29,7 +29,7 @@ GOAL_COLOURS = {"yellow": ct.YELLOW, "blue": ct.BLUE}
 class GoalPostConfig:
     band_height_px: int = 7  # the paper: 5 to 11
     column_fill: float = 0.5  # share of a band column in goal colour for it to count
-    max_gap_px: int = 1  # gaps this wide inside a run are bridged (anti-aliased edges)
+    max_gap_px: int = 1  # gaps this wide inside a run are bridged (a misclassified pixel)
     min_width_px: int = 2
     row_fill: float = 0.5  # share of a candidate's row in goal colour while growing it
     min_height_to_width: float = 2.0  # posts are tall; a crossbar seen in the band is not
@@ -261,6 +261,8 @@ def _resolve_sides(found: list) -> list:
     if len(found) != 2:
         return found
     (a, sa, *ra), (b, sb, *rb) = sorted(found, key=lambda f: f[0].centre_x_px)
+    if b.left_px - a.right_px < max(a.width_px, b.width_px):
+        return found  # too close together for two posts 1.5 m apart: pieces of one, split by something in front
     if sa == sb or "unknown" in (sa, sb):
         sa, sb = "left", "right"
     return [(a, sa, *ra), (b, sb, *rb)]
