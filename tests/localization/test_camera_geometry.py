@@ -113,3 +113,18 @@ def test_camera_transform_axes_are_orthonormal():
     np.testing.assert_allclose(pose.rotation.T @ pose.rotation, np.eye(3), atol=1e-12)
     assert np.linalg.det(pose.rotation) == pytest.approx(1.0)
     assert kinematics.camera_transform(np.zeros(nao.JOINT_COUNT)).shape == (4, 4)
+
+
+def test_partial_chains_agree_with_the_full_forward_kinematics():
+    rng = np.random.default_rng(8)
+    tilt = cg.tilt_rotation(0.05, -0.08)
+    np.testing.assert_allclose(tilt, kinematics.rotation_about((0, 1, 0), -0.08) @ kinematics.rotation_about((1, 0, 0), 0.05), atol=1e-12)
+    for _ in range(10):
+        q = rng.uniform(nao.JOINT_LOWER_RAD, nao.JOINT_UPPER_RAD) * 0.5
+        for camera in nao.CAMERA_NAMES:
+            full = kinematics.camera_transform(q, camera)
+            soles = kinematics.sole_transforms(q)
+            height = -min(float((tilt @ t[:3, 3])[2]) for t in soles.values())
+            pose = cg.camera_pose(q, 0.05, -0.08, camera)
+            np.testing.assert_allclose(pose.rotation, tilt @ full[:3, :3], atol=1e-12)
+            np.testing.assert_allclose(pose.position_m, tilt @ full[:3, 3] + [0, 0, height], atol=1e-12)

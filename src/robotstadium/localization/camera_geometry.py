@@ -51,15 +51,51 @@ class CameraPose:
 
 def tilt_rotation(roll_rad: float, pitch_rad: float) -> np.ndarray:
     """Torso orientation in the gravity-aligned, yaw-free frame: Ry(pitch) @ Rx(roll)."""
-    return kinematics.rotation_about((0, 1, 0), pitch_rad) @ kinematics.rotation_about((1, 0, 0), roll_rad)
+    cr, sr, cp, sp = math.cos(roll_rad), math.sin(roll_rad), math.cos(pitch_rad), math.sin(pitch_rad)
+    return np.array([[cp, sp * sr, sp * cr], [0.0, cr, -sr], [-sp, cp * sr, cp * cr]])
+
+
+# Only the head and the legs matter here: walking just these chains (not the arms, and once,
+# not once per query) keeps the camera pose cheap enough for every frame.
+_HEAD_CHAIN = tuple(nao.JOINTS[n] for n in nao.HEAD)
+_LEG_CHAINS = {
+    "left": tuple(nao.JOINTS[n] for n in nao.LEFT_LEG),
+    "right": (nao.R_HIP_YAW_PITCH,) + tuple(nao.JOINTS[n] for n in nao.RIGHT_LEG[1:]),
+}
+
+
+def _rodrigues_terms(axis) -> tuple[np.ndarray, np.ndarray]:
+    a = np.asarray(axis, dtype=float) / np.linalg.norm(axis)
+    k = np.array([[0, -a[2], a[1]], [a[2], 0, -a[0]], [-a[1], a[0], 0]])
+    return k, k @ k
+
+
+#: per joint: angle index (RHipYawPitch is driven by LHipYawPitch), offset, Rodrigues terms
+_STEPS = {
+    j.name: (nao.JOINT_INDEX["LHipYawPitch" if j.name == "RHipYawPitch" else j.name],
+             np.asarray(nao.JOINT_OFFSETS_M[j.name], dtype=float), *_rodrigues_terms(j.axis))
+    for j in _HEAD_CHAIN + _LEG_CHAINS["left"] + _LEG_CHAINS["right"]
+}
+_EYE3 = np.eye(3)
+
+
+def _chain_end(joint_angles_rad: np.ndarray, chain, tip_m) -> tuple[np.ndarray, np.ndarray]:
+    """Rotation and position, in the torso frame, of a point fixed in a chain's last link."""
+    rotation, position = _EYE3, np.zeros(3)
+    for j in chain:
+        index, offset, k, k2 = _STEPS[j.name]
+        angle = float(joint_angles_rad[index])
+        position = position + rotation @ offset
+        rotation = rotation @ (_EYE3 + math.sin(angle) * k + (1.0 - math.cos(angle)) * k2)
+    return rotation, position + rotation @ np.asarray(tip_m, dtype=float)
 
 
 def torso_height_m(joint_angles_rad: np.ndarray, inertial_roll_rad: float = 0.0, inertial_pitch_rad: float = 0.0) -> float:
     """Height of the torso origin above the ground, standing on the lower sole."""
     tilt = tilt_rotation(inertial_roll_rad, inertial_pitch_rad)
-    soles = kinematics.sole_transforms(joint_angles_rad)
-    lowest_z = min(float((tilt @ t[:3, 3])[2]) for t in soles.values())
-    return -lowest_z
+    q = np.asarray(joint_angles_rad, dtype=float)
+    soles_z = [float((tilt @ _chain_end(q, chain, (0.0, 0.0, -nao.FOOT_HEIGHT_M))[1])[2]) for chain in _LEG_CHAINS.values()]
+    return -min(soles_z)
 
 
 def camera_pose(
@@ -77,10 +113,11 @@ def camera_pose(
     if q.shape != (nao.JOINT_COUNT,):
         raise ValueError(f"joint_angles_rad must have shape ({nao.JOINT_COUNT},), got {q.shape}")
     tilt = tilt_rotation(inertial_roll_rad, inertial_pitch_rad)
-    cam = kinematics.camera_transform(q, camera)
+    head_rotation, cam_position = _chain_end(q, _HEAD_CHAIN, nao.CAMERA_OFFSETS_M[camera])
+    cam_rotation = head_rotation @ kinematics.rotation_about((0, 1, 0), nao.CAMERA_TILT_RAD[camera])
     height = torso_height_m(q, inertial_roll_rad, inertial_pitch_rad)
-    position = tilt @ cam[:3, 3] + np.array([0.0, 0.0, height])
-    return CameraPose(camera, position, tilt @ cam[:3, :3], width_px, height_px)
+    position = tilt @ cam_position + np.array([0.0, 0.0, height])
+    return CameraPose(camera, position, tilt @ cam_rotation, width_px, height_px)
 
 
 def camera_ground_offset_m(head_yaw_rad: float, head_pitch_rad: float, camera: str = "CameraTop") -> tuple[float, float]:
