@@ -96,4 +96,3 @@ def test_config_thresholds_are_consistent():
         for style in ("forward", "side"):
             g = kick_geometry(foot, style)
             assert 0.14 <= g.ball_x_m <= 0.2 and g.ball_x_m - g.tolerance_m >= 0.12
-    assert 0 < c.settle_within < 1.0

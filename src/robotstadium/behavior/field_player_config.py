@@ -59,11 +59,10 @@ class FieldPlayerConfig:
     kick_tolerance_scale: float = 1.0
     kick_heading_tolerance_rad: float = 7.0 * DEG  # 3 m away: 0.37 m off, inside the posts
     positioned_hold_s: float = 0.2  # inside the tolerances this long: T10
-    settle_within: float = 0.7  # stop walking inside 0.7 x the tolerances (walk again beyond 1 x)
     side_kick_enabled: bool = True
     side_kick_window_rad: float = 20.0 * DEG  # goal direction within 90 +- this: side kick
     fine_position_within_m: float = 0.3  # nearer the stance: walk_to steps from the ball percept
-    fine_replan_m: float = 0.04  # the ball this far from where the step plan expects it: replan
+    fine_replan_m: float = 0.08  # the ball this far from where the step plan expects it (beyond the sway): replan
     post_look_s: float = 0.8  # E6: look for the first post this long before stepping
     max_post_correction_rad: float = 15.0 * DEG  # larger: the sighting is not that post
     # --- kick and get-up (E7, E8) ----------------------------------------------------------

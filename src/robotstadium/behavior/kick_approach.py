@@ -3,8 +3,9 @@
 Far from the kick stance the robot walks with velocities, steered every tick towards the stance
 (or a detour around the ball). Near it, it asks the motion for `walk_to` steps: a relative target
 that the walk reaches to a centimetre on odometry, computed from the ball percept itself, so the
-walk's own latency cannot make the last centimetres oscillate. A new step target is asked for when
-the last one is reached outside the tolerances, or when the ball is not where the plan expects it.
+walk's own latency cannot make the last centimetres oscillate. After each step the robot stands
+and judges the ball's position only when still; another step follows when it is still off the
+spot, and a step is replanned at once when the ball is not where the plan expects it.
 """
 
 from __future__ import annotations
@@ -42,9 +43,20 @@ def fine_step_target(s: Situation, m: BehaviorMemory, c: FieldPlayerConfig, fiel
 
 
 def _fine_step(s, m, c, field, look: HeadRequest) -> MotionRequest:
+    """Step, stand, look: a walk_to step from the ball percept, then a stand, and only once the
+    robot stands still is the ball's position judged (the walk sways the torso by centimetres)."""
+    if m.settled:
+        if not s.motion_finished(m.request_id) or kick_plan.tolerance_error(s, m, c, field) < 1.0:
+            # still settling, or on the spot: kick_plan.positioned fires T10 after the hold time
+            return MotionRequest("stand", head=look, request_id=m.request_id)
+        m.settled, m.fine_request_id = False, -1  # off the spot: one more step
     expected = carry_point(m.fine_plan_ball, m.fine_plan_odometry, s.motion.odometry) if m.fine_plan_ball else None
-    moved = expected is None or math.dist(expected, s.ball_rel) > c.fine_replan_m
-    if moved or s.motion_finished(m.request_id) or m.fine_request_id != m.request_id:
+    ball_moved = expected is not None and math.dist(expected, s.ball_rel) > c.fine_replan_m
+    if m.fine_request_id == m.request_id and s.motion_finished(m.request_id) and not ball_moved:
+        m.settled = True  # the step is done: stand, then judge
+        m.new_request()
+        return MotionRequest("stand", head=look, request_id=m.request_id)
+    if m.fine_request_id != m.request_id or ball_moved:
         m.new_request()
         m.fine_request_id = m.request_id
         m.fine_plan_ball, m.fine_plan_odometry = s.ball_rel, s.motion.odometry
@@ -58,19 +70,11 @@ def step_to_kick(s, m, c, field) -> MotionRequest:
     look = head.follow_ball(s, m, c)
     if s.ball_rel is None:
         return MotionRequest("stand", head=look, request_id=m.request_id)
-    # Well inside the tolerances: stop and stand, so that a swaying walk does not shake the ball's
-    # relative position out of them again; step again (a new request) once outside them.
-    # Standing always means inside, so T10 follows after the hold time: no dead band.
-    error = kick_plan.tolerance_error(s, m, c, field)
-    if m.settled != (error < (1.0 if m.settled else c.settle_within)):
-        m.settled = not m.settled
-        m.new_request()
-    if m.settled:
-        return MotionRequest("stand", head=look, request_id=m.request_id)
     want = kick_plan.ball_target(m, c)
     stance = kick_plan.stance(s, m, c, field)
     if stance is None or math.hypot(s.ball_rel[0] - want[0], s.ball_rel[1] - want[1]) < c.fine_position_within_m:
         return _fine_step(s, m, c, field, look)  # close: the ball percept itself is the reference
+    m.settled, m.fine_request_id = False, -1
     m.fine_plan_ball = None
     direction = kick_direction_rad(s.ball_field, field, s.attack_colour)
     detour = None
