@@ -1,28 +1,55 @@
-"""A player in a refereed match: the game-state layer and team roles above the paper's automaton.
+"""A player in a refereed match: the game-state layer and team roles above the role's automaton.
 
     received bytes -> GameStateTracker (GameController packets only) -> GameStateBehavior
-                   -> TeamMessageReceiver (teammates)                -> role (striker/supporter)
-    play: goalkeeper automaton, or the paper's field-player automaton (striker; alone when no
-          teammate is heard), or a supporting position; else stand / walk to a position.
+                   -> TeamMessageReceiver (teammates)                -> striker / supporter
+    INITIAL, SET: stand · READY: walk to the kick-off spot · PLAYING: the goalkeeper automaton, or
+    the paper's field-player automaton (striker; alone when no teammate is heard), or a supporting
+    position · penalised: stand still · FINISHED: stop.
 
-The team player knows the game only from the packets it receives. Its starting spot on the touch
-line is set-up knowledge (teams walk in from there), as is the touch line a removed robot is put on.
+The team player knows the game only from the packets it receives (never the referee object).
+Its touch-line spots are set-up knowledge (team_setup.py): it starts on one, and while penalised
+it stands on one, so its self-locator is put there (it cannot sense being carried).
 """
 
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field, replace
 
+from robotstadium.behavior.field_player import FieldPlayerBehavior
+from robotstadium.behavior.field_player_config import DEFAULT_FIELD_PLAYER
 from robotstadium.behavior.inputs import BehaviorInputs
 from robotstadium.behavior.walk_control import WalkControlConfig, walk_velocities
-from robotstadium.gamecontroller.codec import encode_return_data
-from robotstadium.gamecontroller.game_state_layer import GameStateBehavior, GameStateLayerConfig
-from robotstadium.gamecontroller.packets import ReturnData
+from robotstadium.gamecontroller.game_state_layer import GameStateBehavior, GameStateLayerConfig, KickOffPositions
 from robotstadium.gamecontroller.team_message import RoleIntent, TeamMessage, TeamMessageReceiver, encode_team_message
 from robotstadium.gamecontroller.tracker import GameStateTracker, TrackerConfig
-from robotstadium.player import Player, PlayerConfig
+from robotstadium.motion.get_up import motion_for
+from robotstadium.motion.keyframes import MOTIONS_DIR
+from robotstadium.player import Player, PlayerConfig, make_triangulator
 from robotstadium.representations import HeadRequest, MotionRequest, RobotPose, SensorFrame
+from robotstadium.team_roles import (
+    RoleClaim, RoleConfig, choose_striker, claims_from_messages, support_target, team_ball, time_to_ball_s,
+)
+from robotstadium import team_setup
+
+try:  # a colleague's automaton; without it the goalkeeper plays the field player's
+    from robotstadium.behavior.goalkeeper import GoalkeeperBehavior
+    from robotstadium.behavior.goalkeeper_config import DEFAULT_GOALKEEPER
+except ImportError:  # pragma: no cover - depends on the checkout
+    GoalkeeperBehavior = DEFAULT_GOALKEEPER = None
+
+#: slow and turn-then-walk: the walk falls at >= 0.30 m/s and in fast curves (SPEC 4a)
+CAUTIOUS_WALK = replace(WalkControlConfig(), max_vx_mps=0.15, max_vy_mps=0.05, max_vtheta_radps=0.45,
+                        walk_heading_gate_rad=math.radians(25.0))
+#: the role automata walk as cautiously in a match: a fall costs a removal while get-ups are weak
+MATCH_FIELD_PLAYER = replace(DEFAULT_FIELD_PLAYER, walk=CAUTIOUS_WALK)
+#: the supporter's own kick-off spot on the side it walks in from, so READY's walk is short
+KICK_OFF_SPOTS = KickOffPositions(supporter_own_kick_off=(-1.0, -0.9, 0.0))
+
+
+def get_up_available() -> bool:
+    """Whether the get-up motions exist as data (a robot that cannot get up waits for removal)."""
+    return all((MOTIONS_DIR / f"{motion_for(side)}.json").exists() for side in ("fallen_back", "fallen_front"))
 
 
 @dataclass(frozen=True)
@@ -31,41 +58,70 @@ class TeamPlayerConfig:
     player_number: int  # 1-based
     team_index: int  # 0 attacks the yellow goal (+x) in the first half, 1 the blue one
     players_per_team: int = 3
-    goalkeeper_number: int = 1
     team_message_interval_s: float = 0.5  # 24 bytes twice a second: 384 bit/s, far below 1 Mbit/s
     start_pose: tuple[float, float, float] | None = None  # field frame, known at set-up
-    #: a striker hands over only to a teammate this much faster to the ball (no flapping)
-    role_hysteresis_s: float = 2.0
-    support_distance_m: float = 1.2
+    roles: RoleConfig = field(default_factory=RoleConfig)
+    walk: WalkControlConfig = CAUTIOUS_WALK
+    kick_off_positions: KickOffPositions = KICK_OFF_SPOTS
+    arrive_m: float = 0.12  # nearer than this (and heading within arrive_rad): stand
+    arrive_rad: float = 0.25
+    leave_m: float = 0.30  # a standing robot walks again only beyond this (no dithering)
+    leave_rad: float = 0.6
+    spot_std_xy_m: float = 0.10  # how well the referee's hand puts a robot on its spot
+    spot_std_theta_rad: float = 0.15
+
+    @property
+    def goalkeeper_number(self) -> int:
+        return team_setup.goalkeeper_number(self.players_per_team)
+
+    @property
+    def kick_off_role(self) -> str:
+        """The role whose kick-off spot this player takes in READY."""
+        if self.player_number == self.goalkeeper_number:
+            return "goalkeeper"
+        first_field_player = self.goalkeeper_number + 1
+        return "striker" if self.player_number == first_field_player else "supporter"
 
 
 class TeamPlayer(Player):
     def __init__(self, config: TeamPlayerConfig) -> None:
         self.team_config = config
-        self.is_goalkeeper = config.player_number == config.goalkeeper_number
+        self.is_goalkeeper = config.player_number == config.goalkeeper_number and GoalkeeperBehavior is not None
         super().__init__(PlayerConfig(attack="yellow" if config.team_index == 0 else "blue"))
-        role = "goalkeeper" if self.is_goalkeeper else "striker"
-        self.layer = GameStateBehavior(GameStateLayerConfig(role=role, attack_positive_x_in_first_half=config.team_index == 0))
-        self.tracker = GameStateTracker(TrackerConfig(config.team_number, config.player_number))
-        mates = range(1, config.players_per_team + 1)
-        self.mates = TeamMessageReceiver(config.team_number, config.player_number, mates)
-        self.role = role
+        c = config
+        reentry = team_setup.reentry_point(c.player_number)
+        self.layer = GameStateBehavior(GameStateLayerConfig(
+            role=c.kick_off_role, attack_positive_x_in_first_half=c.team_index == 0,
+            kick_off_positions=c.kick_off_positions, reentry_pose=reentry))
+        self.tracker = GameStateTracker(TrackerConfig(c.team_number, c.player_number))
+        self.mates = TeamMessageReceiver(c.team_number, c.player_number, range(1, c.players_per_team + 1))
+        self.role = "goalkeeper" if self.is_goalkeeper else ("striker" if c.kick_off_role == "striker" else "supporter")
         self.goalkeeper = None
-        if self.is_goalkeeper:
-            try:
-                from robotstadium.behavior.goalkeeper import GoalkeeperBehavior
-            except ImportError:  # without a goalkeeper automaton, it plays the field player's
-                GoalkeeperBehavior = None
-            if GoalkeeperBehavior is not None:
-                self.goalkeeper = GoalkeeperBehavior()
-        self.walk_config = WalkControlConfig()
+        self.can_get_up = get_up_available()
+        self.decision = None
+        self._new_automata(0.0)
         self._next_message_s = 0.0
         self._sequence = 0
-        self._request_id = 1_000_000
-        self._last_action = None
-        self.decision = None
-        if config.start_pose is not None:
-            self.self_locator.reset(RobotPose(*config.start_pose, 0.3, 0.3, True))
+        self._my_id = 1_000_000  # the automata count their own request ids from 0
+        self._last_sent: MotionRequest | None = None
+        self._last_was_mine = False
+        self._last_action: str | None = None
+        self._standing_at: tuple[float, float] | None = None
+        if c.start_pose is not None:
+            self._put_at(c.start_pose)
+
+    def _new_automata(self, time_s: float) -> None:
+        """Every return to play starts the role's automaton afresh (its memories are stale)."""
+        self.behavior = FieldPlayerBehavior(MATCH_FIELD_PLAYER, field=self.field,
+                                            triangulator=make_triangulator(self.field), start_time_s=time_s)
+        if self.is_goalkeeper:
+            keeper = replace(DEFAULT_GOALKEEPER, common=replace(DEFAULT_GOALKEEPER.common, walk=CAUTIOUS_WALK))
+            self.goalkeeper = GoalkeeperBehavior(keeper, field=self.field, start_time_s=time_s)
+
+    def _put_at(self, pose: tuple[float, float, float]) -> None:
+        c = self.team_config
+        self.self_locator.reset(RobotPose(*pose, c.spot_std_xy_m, c.spot_std_theta_rad, True))
+        self.pose = self.self_locator.pose
 
     # --- the top layer -------------------------------------------------------------------------
     def decide(self, frame: SensorFrame, inputs: BehaviorInputs) -> MotionRequest:
@@ -75,76 +131,115 @@ class TeamPlayer(Player):
         game = self.tracker.state(t)
         self.decision = decision = self.layer.decide(game, t)
         attack = "yellow" if decision.attack_positive_x else "blue"
-        inputs = BehaviorInputs(inputs.time_s, inputs.percepts, inputs.pose, inputs.ball, inputs.motion, attack)
-        if decision.action != self._last_action:
-            self._request_id += 1  # every top-level change starts a fresh motion request
-            self._last_action = decision.action
+        inputs = replace(inputs, attack_colour=attack)
+        if self.status.motion in ("falling", "fallen") and self.status.fallen == "upright":
+            # Lifted upright by the referee while the engine still held the fall posture: the
+            # engine only leaves it through a get-up, so it is restarted (as a picked-up Nao is).
+            self.motion.reset(frame)
+        if decision.action != self._last_action and decision.action in ("play", "re_enter"):
+            self._new_automata(t)
+        self._last_action = decision.action
+        if decision.action == "stand_still":
+            spot = team_setup.removal_spot(self.team_config.players_per_team, self.team_config.player_number,
+                                           decision.attack_positive_x)
+            self._put_at(spot)
+            return self._mine(self._stand(head=HeadRequest("fixed")))
+        if decision.action == "stop":
+            return self._mine(self._stand(head=HeadRequest("fixed")))
         if decision.action == "play":
-            if self.goalkeeper is not None:
-                request, _ = self.goalkeeper.step(inputs)
-                return request
-            self.role = self._choose_role(t, inputs)
-            if self.role == "supporter" and decision.may_play_ball:
-                return self._support(inputs)
-            if not decision.may_play_ball:
-                return self._stand(look_at_ball=True)
-            request, _ = self.behavior.step(inputs)
-            return request
+            return self._play(t, inputs, decision)
+        if inputs.motion.fallen != "upright":
+            return self._mine(MotionRequest("get_up") if self.can_get_up else self._stand())
         if decision.action in ("go_to_kickoff_position", "re_enter") and decision.target is not None:
             target = decision.target
             request = self._go_to(inputs.pose, (target.x_m, target.y_m), target.theta_rad)
             if decision.action == "re_enter" and self._near(inputs.pose, (target.x_m, target.y_m), 0.3):
                 self.layer.reentry_done(game)
-            return request
-        return self._stand(look_at_ball=decision.action != "stop")
+            return self._mine(request)
+        return self._mine(self._stand())
 
-    def _choose_role(self, t: float, inputs: BehaviorInputs) -> str:
-        """Striker = the field player who would reach the ball first; without teammates, striker."""
-        mine = self._time_to_ball(inputs)
-        others = [m for p, m in self.mates.heard_from(t).items() if p != self.team_config.goalkeeper_number and not m.fallen]
+    def _play(self, t: float, inputs: BehaviorInputs, decision) -> MotionRequest:
+        heard = self.mates.heard_from(t)
+        if self.goalkeeper is not None:
+            return self._theirs(self.goalkeeper.step(inputs)[0])
+        self.role = self._choose_role(t, inputs, heard)
+        if self.role == "striker" and decision.may_play_ball:
+            return self._theirs(self.behavior.step(inputs)[0])
+        if inputs.motion.fallen != "upright":
+            return self._mine(MotionRequest("get_up") if self.can_get_up else self._stand())
+        if not decision.may_play_ball:
+            return self._mine(self._stand())
+        ball = team_ball(inputs.ball, heard, t, self.team_config.roles)
+        if not ball.valid:
+            return self._mine(self._stand())
+        own_goal_x = -self.field.half_length_m if decision.attack_positive_x else self.field.half_length_m
+        x, y, heading = support_target((ball.x_m, ball.y_m), own_goal_x, self.team_config.roles)
+        return self._mine(self._go_to(inputs.pose, (x, y), heading))
+
+    def _choose_role(self, t: float, inputs: BehaviorInputs, heard: dict[int, TeamMessage]) -> str:
+        c = self.team_config
+        others = claims_from_messages(heard, c.goalkeeper_number)
         if not others:
-            return "striker"
-        margin = self.team_config.role_hysteresis_s if self.role == "striker" else 0.0
-        best_other = min((m.time_to_ball_s, m.player) for m in others)
-        if best_other[0] + margin < mine or (abs(best_other[0] - mine) < 1e-6 and best_other[1] < self.team_config.player_number):
-            return "supporter"
-        return "striker"
+            return "striker"  # nobody heard: the paper's single player
+        mine = RoleClaim(c.player_number, self._time_to_ball(), self.role == "striker", inputs.motion.fallen != "upright")
+        return "striker" if choose_striker(others + [mine], c.roles) == c.player_number else "supporter"
 
-    def _time_to_ball(self, inputs: BehaviorInputs) -> float:
-        if not (inputs.ball.valid and inputs.pose.valid) or inputs.motion.fallen != "upright":
-            return 60.0
-        d = math.hypot(inputs.ball.x_m - inputs.pose.x_m, inputs.ball.y_m - inputs.pose.y_m)
-        bearing = math.atan2(inputs.ball.y_m - inputs.pose.y_m, inputs.ball.x_m - inputs.pose.x_m) - inputs.pose.theta_rad
-        return d / 0.15 + abs(math.remainder(bearing, 2 * math.pi)) / 0.5
+    def _time_to_ball(self) -> float:
+        return time_to_ball_s(self.pose, self.ball, self.status.fallen == "upright", self.team_config.roles)
 
-    def _support(self, inputs: BehaviorInputs) -> MotionRequest:
-        """Stay behind the ball, towards our own goal and to the side, facing the ball."""
-        own_x = -3.0 if inputs.attack_colour == "yellow" else 3.0
-        bx, by = (inputs.ball.x_m, inputs.ball.y_m) if inputs.ball.valid else (0.0, 0.0)
-        dx = own_x - bx
-        k = self.team_config.support_distance_m / max(1e-6, math.hypot(dx, 0.6))
-        target = (bx + dx * min(k, 1.0), max(-1.6, min(1.6, by + (0.6 if by < 0 else -0.6))))
-        heading = math.atan2(by - target[1], bx - target[0])
-        return self._go_to(inputs.pose, target, heading)
-
+    # --- motion requests ---------------------------------------------------------------------------
     def _go_to(self, pose: RobotPose, target_xy: tuple[float, float], heading_rad: float) -> MotionRequest:
+        """Walk to a spot (turn first, then straight, then the final heading); stand once there."""
+        c = self.team_config
         if not pose.valid:
-            return self._stand(look_at_ball=False, sweep=True)
+            return self._stand()
         dx, dy = target_xy[0] - pose.x_m, target_xy[1] - pose.y_m
-        c, s = math.cos(pose.theta_rad), math.sin(pose.theta_rad)
-        rel = (c * dx + s * dy, -s * dx + c * dy)
-        if math.hypot(*rel) < 0.12 and abs(math.remainder(heading_rad - pose.theta_rad, 2 * math.pi)) < 0.2:
-            return self._stand(look_at_ball=True)
-        vx, vy, vth = walk_velocities(rel, math.remainder(heading_rad - pose.theta_rad, 2 * math.pi), self.walk_config)
-        return MotionRequest("walk", vx_mps=vx, vy_mps=vy, vtheta_radps=vth, head=HeadRequest("sweep", pitch_rad=0.3),
-                             request_id=self._request_id)
+        cos, sin = math.cos(pose.theta_rad), math.sin(pose.theta_rad)
+        rel = (cos * dx + sin * dy, -sin * dx + cos * dy)
+        turn = math.remainder(heading_rad - pose.theta_rad, 2 * math.pi)
+        moved = self._standing_at is not None and math.dist(self._standing_at, target_xy) > c.leave_m
+        if self._standing_at is not None and not moved and math.hypot(*rel) < c.leave_m and abs(turn) < c.leave_rad:
+            return self._stand(head=HeadRequest("sweep", pitch_rad=0.35))
+        if math.hypot(*rel) < c.arrive_m and abs(turn) < c.arrive_rad:
+            self._standing_at = target_xy
+            return self._stand(head=HeadRequest("sweep", pitch_rad=0.35))
+        self._standing_at = None
+        w = c.walk
+        if math.hypot(*rel) > w.face_target_beyond_m:
+            vx, vy, vth = walk_velocities(rel, None, w)  # turn to face the spot, then walk straight
+        elif math.hypot(*rel) > c.arrive_m:
+            vx, vy, vth = walk_velocities(rel, 0.0, w)  # the last steps without turning
+        else:  # on the spot: turn in place (sideways steps while turning topple the walk)
+            vx, vy, vth = 0.0, 0.0, max(-w.max_vtheta_radps, min(w.max_vtheta_radps, w.turn_gain_per_s * turn))
+        return MotionRequest("walk", vx_mps=vx, vy_mps=vy, vtheta_radps=vth, head=HeadRequest("sweep", pitch_rad=0.3))
 
     def _near(self, pose: RobotPose, xy: tuple[float, float], radius_m: float) -> bool:
         return pose.valid and math.hypot(pose.x_m - xy[0], pose.y_m - xy[1]) < radius_m
 
-    def _stand(self, look_at_ball: bool, sweep: bool = False) -> MotionRequest:
-        head = HeadRequest("sweep", pitch_rad=0.35) if (sweep or look_at_ball) else HeadRequest("fixed")
-        return MotionRequest("stand", head=head, request_id=self._request_id)
+    @staticmethod
+    def _stand(head: HeadRequest = HeadRequest("sweep", pitch_rad=0.35)) -> MotionRequest:
+        return MotionRequest("stand", head=head)
+
+    def _mine(self, request: MotionRequest) -> MotionRequest:
+        """Ids for the layer's own requests: a new id whenever the motion changes (the engine starts
+        a request only on a new id); a walk keeps its id while its velocities change (it steers);
+        a walk the engine reports finished is renewed."""
+        last = self._last_sent
+        same = (self._last_was_mine and last is not None and last.kind == request.kind
+                and (request.kind == "walk" or last == replace(request, request_id=last.request_id)))
+        renew = request.kind == "walk" and self.status.request_id == self._my_id and self.status.done
+        if not same or renew:
+            self._my_id += 1
+        request = replace(request, request_id=self._my_id)
+        self._last_sent, self._last_was_mine = request, True
+        return request
+
+    def _theirs(self, request: MotionRequest) -> MotionRequest:
+        """An automaton's request, passed on; a get-up without its motion data becomes a wait."""
+        if request.kind == "get_up" and not self.can_get_up:
+            return self._mine(self._stand())
+        self._last_sent, self._last_was_mine = request, False
+        return request
 
     # --- what the robot sends --------------------------------------------------------------------
     def outgoing(self, frame: SensorFrame) -> tuple[bytes, ...]:
@@ -156,27 +251,25 @@ class TeamPlayer(Player):
         if t + 1e-9 >= self._next_message_s:
             self._next_message_s = t + self.team_config.team_message_interval_s
             self._sequence = (self._sequence + 1) % 256
-            pose, ball = self.pose, self.ball
-            intent = {"goalkeeper": RoleIntent.GOALKEEPER, "striker": RoleIntent.STRIKER,
-                      "supporter": RoleIntent.SUPPORTER}.get(self.role, RoleIntent.NONE)
-            message = TeamMessage(
-                team=self.team_config.team_number, player=self.team_config.player_number,
-                pose_x_m=_clip(pose.x_m), pose_y_m=_clip(pose.y_m), pose_theta_rad=math.remainder(pose.theta_rad, 2 * math.pi),
-                pose_valid=pose.valid, ball_x_m=_clip(ball.x_m), ball_y_m=_clip(ball.y_m), ball_valid=ball.valid,
-                ball_age_s=min(60.0, max(0.0, t - ball.last_seen_s)) if ball.valid else 60.0,
-                role=intent, time_to_ball_s=min(60.0, self._time_to_ball_from_state()),
-                fallen=self.status.fallen != "upright", sequence=self._sequence,
-            )
-            out.append(encode_team_message(message))
+            out.append(encode_team_message(self._message(t)))
         return tuple(out)
 
-    def _time_to_ball_from_state(self) -> float:
-        inputs = BehaviorInputs(0.0, None, self.pose, self.ball, self.status)
-        return self._time_to_ball(inputs)
+    def _message(self, t: float) -> TeamMessage:
+        pose, ball = self.pose, self.ball
+        intent = {"goalkeeper": RoleIntent.GOALKEEPER, "striker": RoleIntent.STRIKER,
+                  "supporter": RoleIntent.SUPPORTER}.get(self.role, RoleIntent.NONE)
+        return TeamMessage(
+            team=self.team_config.team_number, player=self.team_config.player_number,
+            pose_x_m=_clip(pose.x_m), pose_y_m=_clip(pose.y_m), pose_theta_rad=math.remainder(_clip(pose.theta_rad), 2 * math.pi),
+            pose_valid=pose.valid, ball_x_m=_clip(ball.x_m), ball_y_m=_clip(ball.y_m), ball_valid=ball.valid,
+            ball_age_s=min(60.0, max(0.0, t - ball.last_seen_s)) if ball.valid else 60.0,
+            role=intent, time_to_ball_s=self._time_to_ball(),
+            fallen=self.status.fallen != "upright", sequence=self._sequence,
+        )
 
 
 def _clip(v: float, limit: float = 9.9) -> float:
     return max(-limit, min(limit, float(v))) if math.isfinite(v) else 0.0
 
 
-__all__ = ["TeamPlayer", "TeamPlayerConfig", "ReturnData", "encode_return_data"]
+__all__ = ["TeamPlayer", "TeamPlayerConfig", "get_up_available"]

@@ -11,12 +11,13 @@ from __future__ import annotations
 import json
 import math
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Callable
 
 import cv2
 
+from robotstadium import team_setup
 from robotstadium.experiments.referee import Referee, RefereeConfig
 from robotstadium.gamecontroller.constants import RETURN_HEADER
 from robotstadium.gamecontroller.sender import MatchSetup
@@ -34,16 +35,37 @@ class MatchConfig:
     out_dir: Path | None = None
     camera_fps: float = 15.0  # per robot; 30 is the Nao's maximum
     players_per_team: int = 3
+    #: None: the referee's defaults with this match's half length and team size (tests shorten
+    #: READY and SET here; half_s and players_per_team above win over the ones in it)
+    referee: RefereeConfig | None = None
 
 
 def start_placements(players_per_team: int) -> list[Placement]:
-    """Robots begin on the touch lines of their own halves, facing the field (as teams walk in)."""
-    out = []
-    for team in (0, 1):
-        side = -1.0 if team == 0 else 1.0
-        for k in range(players_per_team):
-            out.append(Placement(side * (0.6 + 0.8 * k), -1.85, math.pi / 2))
-    return out
+    """Robots begin on the touch lines of their own halves, facing the field (as teams walk in);
+    team 0 attacks +x in the first half (SPEC section 1)."""
+    return [Placement(*team_setup.start_spot(players_per_team, k + 1, attack_positive_x=team == 0))
+            for team in (0, 1) for k in range(players_per_team)]
+
+
+class FallCounter:
+    """Falls seen in the ground truth (upright -> not upright), by the game state they began in:
+    the measure of whether robots walk in, position and play without falling."""
+
+    def __init__(self, robots: int, every_ticks: int = 10) -> None:
+        self.upright = [True] * robots
+        self.by_state: dict[str, int] = {}
+        self.every_ticks = every_ticks
+        self._tick = 0
+
+    def update(self, sim: Simulation, referee: Referee) -> None:
+        self._tick += 1
+        if self._tick % self.every_ticks:
+            return  # a fall lasts far longer than 0.1 s: sampling keeps truth() off the hot path
+        for r, robot in enumerate(sim.truth().robots):
+            if self.upright[r] and not robot.upright:
+                state = ["INITIAL", "READY", "SET", "PLAYING", "FINISHED"][referee.state]
+                self.by_state[state] = self.by_state.get(state, 0) + 1
+            self.upright[r] = robot.upright
 
 
 def route_datagrams(sim: Simulation, referee: Referee, players_per_team: int, counters: dict) -> None:
@@ -68,13 +90,19 @@ def run_match(cfg: MatchConfig, on_tick: Callable[[float, list[int]], None] | No
 
     if not (math.isfinite(cfg.half_s) and 1.0 <= cfg.half_s <= 3600):
         raise ValueError(f"--half-s must be in [1, 3600], got {cfg.half_s}")
+    if not 1 <= cfg.players_per_team <= team_setup.MAX_PLAYERS_PER_TEAM:
+        raise ValueError(f"players per team must be 1..{team_setup.MAX_PLAYERS_PER_TEAM}, got {cfg.players_per_team}")
+    if not (math.isfinite(cfg.camera_fps) and 1.0 <= cfg.camera_fps <= 30.0):
+        raise ValueError(f"camera rate must be 1..30 frames per second, got {cfg.camera_fps}")
     wall0 = time.perf_counter()
     n = 2 * cfg.players_per_team
     sim = Simulation(StadiumConfig.for_robots(n, camera_fps=cfg.camera_fps))
     placements = start_placements(cfg.players_per_team)
     frames = sim.reset(cfg.seed, placements, ball_xy_m=(0.0, 0.0))
-    setup = MatchSetup(players_per_team=cfg.players_per_team)
-    referee = Referee(RefereeConfig(half_s=cfg.half_s, players_per_team=cfg.players_per_team), setup)
+    keeper = team_setup.goalkeeper_number(cfg.players_per_team)
+    setup = MatchSetup(players_per_team=cfg.players_per_team, goalkeepers=(keeper, keeper))
+    referee_config = replace(cfg.referee or RefereeConfig(), half_s=cfg.half_s, players_per_team=cfg.players_per_team)
+    referee = Referee(referee_config, setup)
     players = [TeamPlayer(TeamPlayerConfig(team_number=setup.team_numbers[r // cfg.players_per_team],
                                            player_number=r % cfg.players_per_team + 1,
                                            team_index=r // cfg.players_per_team,
@@ -92,6 +120,7 @@ def run_match(cfg: MatchConfig, on_tick: Callable[[float, list[int]], None] | No
             writer = imageio.get_writer(out / "video.mp4", fps=VIDEO_FPS, codec="libx264", quality=6,
                                         macro_block_size=16, ffmpeg_log_level="error")
     counters = {"team_messages": 0, "team_bytes": 0, "returns": 0, "dropped": 0}
+    falls = FallCounter(n)
     written_events = 0
     next_frame_s = 0.0
     completed = False
@@ -101,6 +130,7 @@ def run_match(cfg: MatchConfig, on_tick: Callable[[float, list[int]], None] | No
             frames = sim.step(commands)
             referee.tick(sim)
             route_datagrams(sim, referee, cfg.players_per_team, counters)
+            falls.update(sim, referee)
             if events_file:
                 for e in referee.events[written_events:]:
                     events_file.write(json.dumps(e.to_json()) + "\n")
@@ -119,6 +149,7 @@ def run_match(cfg: MatchConfig, on_tick: Callable[[float, list[int]], None] | No
         if events_file:
             events_file.close()
         summary = _summary(referee, sim, wall0, n, completed, counters)
+        summary["falls_by_state"] = dict(falls.by_state)
         if out:
             (out / "summary.json").write_text(json.dumps(summary, indent=2) + "\n")
             _write_score(out, referee, sim, wall0)

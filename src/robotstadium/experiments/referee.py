@@ -14,6 +14,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 
+from robotstadium import team_setup
 from robotstadium.experiments import ball_rules
 from robotstadium.field import DEFAULT_FIELD, FieldConfig
 from robotstadium.gamecontroller.constants import GameState, Penalty, SecondaryState
@@ -24,7 +25,7 @@ from robotstadium.gamecontroller.sender import MatchSetup, PacketBuilder
 class RefereeConfig:
     half_s: float = 600.0
     initial_s: float = 2.0
-    ready_s: float = 20.0  # walking to the kick-off positions
+    ready_s: float = 30.0  # walking to the kick-off positions: about 2 m at the cautious walk
     set_s: float = 3.0
     packet_interval_s: float = 0.5
     removal_s: float = 30.0
@@ -103,6 +104,8 @@ class Referee:
             self._enter(GameState.SET, t)
         elif self.state == GameState.SET and t - self.state_since_s >= cfg.set_s:
             self._enter(GameState.PLAYING, t)
+        elif self.state in (GameState.READY, GameState.SET):
+            self._watch_robots(sim, t, off_field=False)  # a robot that fell walking in is removed too
         elif self.state == GameState.PLAYING:
             self.played_s += sim.config.control_timestep_s
             self._watch_ball(sim, t)
@@ -146,7 +149,7 @@ class Referee:
         self._event(t, event.kind, for_team=for_team, x_m=round(event.x_m, 2), y_m=round(event.y_m, 2),
                     placed=[round(v, 2) for v in event.replace_xy_m])
 
-    def _watch_robots(self, sim, t: float) -> None:
+    def _watch_robots(self, sim, t: float, off_field: bool = True) -> None:
         cfg = self.config
         f = cfg.field
         for r, robot in enumerate(sim.truth().robots):
@@ -156,7 +159,7 @@ class Referee:
                 self._fallen_since.setdefault(r, t)
             else:
                 self._fallen_since.pop(r, None)
-            off = not f.inside_field(robot.x_m, robot.y_m, margin_m=-cfg.off_field_margin_m)
+            off = off_field and not f.inside_field(robot.x_m, robot.y_m, margin_m=-cfg.off_field_margin_m)
             if off:
                 self._off_since.setdefault(r, t)
             else:
@@ -175,15 +178,14 @@ class Referee:
                     penalty=Penalty(penalty).name, why=why, seconds=self.config.removal_s)
 
     def _sideline(self, sim, r: int) -> None:
-        """The referee's hand: the robot stands on the touch line of its own half, facing in."""
+        """The referee's hand: the robot stands on the touch line of its own half, facing in, on
+        the spot both it and the referee know (team_setup.removal_spot)."""
         from robotstadium.stadium.simulation import Placement
 
         team = self.team_of(r)
-        own_side = -1.0 if self.attacks(team) == "yellow" else 1.0
-        slot = r % self.config.players_per_team
-        x = own_side * (0.8 + 0.5 * slot)
-        y = -(self.config.field.half_width_m + 0.15)
-        sim.place_robot(r, Placement(x, y, math.pi / 2))
+        spot = team_setup.removal_spot(self.config.players_per_team, r % self.config.players_per_team + 1,
+                                       self.attacks(team) == "yellow")
+        sim.place_robot(r, Placement(*spot))
 
     def _release_penalties(self, sim, t: float) -> None:
         for r, (penalty, until) in list(self.penalties.items()):

@@ -1,0 +1,51 @@
+"""A short refereed match in physics, one robot a side: it completes and logs as it goes."""
+
+import json
+
+import pytest
+
+from robotstadium.experiments.match import MatchConfig, run_match, start_placements
+from robotstadium.experiments.referee import RefereeConfig
+from robotstadium.field import DEFAULT_FIELD
+
+
+@pytest.fixture(scope="module")
+def short_match(tmp_path_factory):
+    out = tmp_path_factory.mktemp("match")
+    # both halves with every state, shortened: about 12 s simulated
+    referee = RefereeConfig(initial_s=0.5, ready_s=3.0, set_s=0.5)
+    summary = run_match(MatchConfig(half_s=2.0, seed=3, video=False, out_dir=out, players_per_team=1, referee=referee))
+    return summary, out
+
+
+def test_short_match_completes_with_every_state_in_the_events_log(short_match):
+    summary, out = short_match
+    assert summary["completed"] is True and summary["robots"] == 2
+    assert summary["sim_time_s"] >= 2 * 2.0 + 2 * (3.0 + 0.5) + 0.5 - 0.05
+    events = [json.loads(line) for line in (out / "events.jsonl").read_text().splitlines()]
+    states = [e["state"] for e in events if e["event"] == "state"]
+    assert states[:3] == ["READY", "SET", "PLAYING"] and states[-1] == "FINISHED"
+    assert states.count("PLAYING") == 2 + len(summary["goals"])  # two halves, and a kick-off per goal
+    assert any(e["event"] == "half_time" for e in events) and events[-1]["event"] == "finished"
+    assert json.loads((out / "score.json").read_text())["score"] == summary["score"]
+    assert json.loads((out / "summary.json").read_text())["completed"] is True
+
+
+def test_robots_talked_to_the_referee_and_each_other_within_the_budget(short_match):
+    summary, _ = short_match
+    assert summary["return_packets"] > 0  # ALIVE answers to the GameController
+    assert summary["team_messages"] > 0 and summary["team_message_bitrate_bps"] < 1e6
+    assert summary["rtf"] > 0 and set(summary["falls_by_state"]) <= {"INITIAL", "READY", "SET", "PLAYING", "FINISHED"}
+
+
+def test_start_placements_are_on_own_touch_lines():
+    placements = start_placements(3)
+    assert [p.x_m < 0 for p in placements] == [True] * 3 + [False] * 3
+    assert all(DEFAULT_FIELD.inside_field(p.x_m, p.y_m) and abs(p.y_m) > 1.5 for p in placements)
+
+
+def test_bad_match_configuration_is_refused():
+    with pytest.raises(ValueError):
+        run_match(MatchConfig(half_s=0.5))
+    with pytest.raises(ValueError):
+        run_match(MatchConfig(half_s=10.0, players_per_team=4))
