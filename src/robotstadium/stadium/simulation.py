@@ -262,7 +262,10 @@ class Simulation:
         for k, cam in enumerate(nao.CAMERA_NAMES):
             if cam in cameras and self.time_s + 1e-9 >= self._cam_due[r, k]:
                 images[cam] = CameraImage(cam, self.render_camera(r, cam), self.time_s, q)
-                self._cam_due[r, k] = self.time_s + 1.0 / self.config.camera_fps - 1e-9
+                # frames on a fixed 1/fps grid (10 ms ticks meet a 33.3 ms period unevenly; on
+                # average the camera keeps its rate), never a burst after the camera was off
+                period = 1.0 / self.config.camera_fps
+                self._cam_due[r, k] = max(self._cam_due[r, k] + period, self.time_s + period - self.config.control_timestep_s) - 1e-9
         received, self._inbox[r] = tuple(self._inbox[r]), []
         return SensorFrame(self.time_s, q, acc, gyro, float(roll), float(pitch), fsr, images, received)
 
