@@ -49,15 +49,17 @@ def test_recovers_after_a_kidnap():
     assert np.median(first[first[:, 0] > 6.0][:, 1]) < 0.15
     # picked up and put down 2.5 m away, turned; the odometry goes on as if nothing happened
     last_odometry = list(walk(seed, duration_s=10.0, start=(-1.5, 0.5, 0.0), percept_every=2, dt_s=0.02))[-1].odometry
-    after = []
+    after, flagged = [], False
     for tick in walk(seed + 10, duration_s=15.0, start=(1.0, -0.8, 2.0), percept_every=2, dt_s=0.02):
         odo = compose(last_odometry, tick.odometry)
         pose = locator.update(odo, tick.percepts)
         after.append((tick.time_s, *pose_error(pose, tick.truth)))
+        flagged = flagged or (tick.time_s < 2.0 and not pose.valid)
     after = np.array(after)
     assert after[0, 1] > 1.5
     assert np.median(after[after[:, 0] > 8.0][:, 1]) < 0.15
     assert locator.injected_total > 0
+    assert flagged  # soon after the kidnap the pose said it was not to be trusted
 
 
 def test_a_fall_spreads_the_heading():

@@ -67,6 +67,8 @@ class SelfLocatorConfig:
     cluster_cell_m: float = 0.4  # grid cell for finding the densest cluster
     valid_std_xy_m: float = 0.4
     valid_weight: float = 0.5
+    #: lost: the short-term fit fell below this share of the long-term one (moved, or confused)
+    lost_fit_ratio: float = 0.5
 
 
 DEFAULT_SELF_LOCATOR = SelfLocatorConfig()
@@ -239,5 +241,6 @@ class SelfLocator:
                 self.particles, self.weights, cfg.cluster_radius_m, cfg.cluster_radius_rad, cfg.cluster_cell_m)
         else:
             x, y, th, sxy, sth, w, _ = pm.cluster_moments(self.particles, self.weights, self._members)
-        valid = w >= cfg.valid_weight and sxy <= cfg.valid_std_xy_m
+        lost = self._w_fast is not None and self._w_fast < cfg.lost_fit_ratio * max(self._w_slow, cfg.fit_expected)
+        valid = w >= cfg.valid_weight and sxy <= cfg.valid_std_xy_m and not lost
         return RobotPose(x, y, th, sxy, sth, valid)
