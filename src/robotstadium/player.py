@@ -12,7 +12,7 @@ The player acts on its own estimates only: nothing here imports the stadium.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, field, replace
 from typing import Sequence
 
 import numpy as np
@@ -24,7 +24,7 @@ from robotstadium.localization.ball_filter import BallFilter
 from robotstadium.localization.self_locator import SelfLocator
 from robotstadium.localization.triangulation import LandmarkSighting, carry_sighting, triangulate
 from robotstadium.motion.engine import MotionEngine
-from robotstadium.perception.perceptor import Perceptor
+from robotstadium.perception.providers import PerceptionConfig, make_percept_provider
 from robotstadium.representations import (
     ActuatorCommand, BallEstimate, MotionRequest, MotionStatus, Odometry, Percepts, RobotPose, SensorFrame,
 )
@@ -33,7 +33,8 @@ from robotstadium.representations import (
 @dataclass(frozen=True)
 class PlayerConfig:
     attack: str = "yellow"
-    camera: str = "CameraTop"
+    #: who provides the percepts: the real vision by default; an oracle only when a test hands one in
+    perception: PerceptionConfig = field(default_factory=PerceptionConfig)
 
 
 @dataclass(frozen=True)
@@ -72,7 +73,9 @@ class Player:
         another provider (an oracle, for testing the behavior in isolation)."""
         self.config = config
         self.field = field
-        self.perceptor = perceptor if perceptor is not None else Perceptor()
+        if perceptor is not None:
+            config = replace(config, perception=PerceptionConfig(provider="oracle"))
+        self.perceptor = make_percept_provider(config.perception, oracle=perceptor)
         self.self_locator = SelfLocator(field_config=field)
         self.ball_filter = BallFilter()
         self.behavior = FieldPlayerBehavior(field=field, triangulator=make_triangulator(field))
