@@ -68,9 +68,6 @@ class OdometryEstimator:
         """One tick. `support`: the stance foot the walk stands on now (None: keep the last)."""
         dt = self.config.dt_s if self._last_time_s is None else max(0.0, frame.time_s - self._last_time_s)
         self._last_time_s = frame.time_s
-        if support is not None and support != self.support:
-            self.support_world = self.pose.compose(self._sole_from_torso(frame, support))
-            self.support = support
         sole = self._sole_from_torso(frame, self.support)
         if self.config.use_gyro_heading:
             theta = wrap_angle(self.pose.theta_rad + self._yaw_rate(frame) * dt)
@@ -80,6 +77,11 @@ class OdometryEstimator:
         x = self.support_world.x_m - (c * sole.x_m - s * sole.y_m)
         y = self.support_world.y_m - (s * sole.x_m + c * sole.y_m)
         self.pose = Pose2D(x, y, theta)
+        if support is not None and support != self.support:
+            # The torso is first placed from the old support with this tick's angles, then the
+            # new foot from the torso: placing it from last tick's pose lost 2 mm per step.
+            self.support_world = self.pose.compose(self._sole_from_torso(frame, support))
+            self.support = support
         return self.odometry
 
     @property

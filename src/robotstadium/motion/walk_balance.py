@@ -24,7 +24,9 @@ class BalanceConfig:
     ankle_roll_gyro_gain: float = 0.1
     hip_roll_gyro_gain: float = 0.1
     ankle_pitch_tilt_gain: float = 0.0
-    ankle_roll_tilt_gain: float = 0.0
+    # side steps rolled a perturbed robot onto a foot's outer edge (12 deg, then a fall); the
+    # roll itself, not only its rate, brings it back
+    ankle_roll_tilt_gain: float = 0.3
     gyro_filter_s: float = 0.02  # low-pass of the gyro: the servo noise is not worth chasing
     tilt_filter_s: float = 0.3
     max_correction_rad: float = 0.15

@@ -18,7 +18,9 @@ from robotstadium.motion.footsteps import Footstep, Pose2D, interpolate_pose
 @dataclass(frozen=True)
 class TimelineConfig:
     zmp_offset_x_m: float = 0.015  # ZMP ahead of the ankle: the sole centre is 20 mm ahead
-    zmp_inward_m: float = 0.005  # towards the other foot: less sway, margin on the outer edge
+    # Towards the other foot: less sway. At 5 mm perturbed robots rolled onto the outer edge of
+    # the stance foot and side steps fell (2 of 4 seeds); 15 mm: 0 of 10, and straighter walks.
+    zmp_inward_m: float = 0.015
     step_height_m: float = 0.022
     final_shift_s: float = 0.30  # terminal double support back to the middle of the feet
     # "cosine" peaks at 1.57 d/T against min-jerk's 1.88 d/T (the swing hip nearer its 6.4
