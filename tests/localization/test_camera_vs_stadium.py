@@ -81,7 +81,7 @@ def test_ball_projection_after_standing_under_physics_with_the_imu(sim):
     q[JOINT_INDEX["HeadYaw"]], q[JOINT_INDEX["HeadPitch"]] = 0.2, 0.4
     sim.reset(seed=3, placements=[Placement(0.3, -0.2, 0.5)], ball_xy_m=(0.3 + 0.9 * math.cos(0.7), -0.2 + 0.9 * math.sin(0.7)),
               joint_angles_rad=q)
-    command = ActuatorCommand(q, np.ones(len(q)))
+    command = ActuatorCommand(q, np.ones(len(q)), cameras=())
     for _ in range(30):  # 0.3 s: the servos settle, the torso leans a little
         frame = sim.step([command])[0]
     robot = _check(sim, frame.joint_angles_rad, frame.inertial_roll_rad, frame.inertial_pitch_rad, "CameraTop")

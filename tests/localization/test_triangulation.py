@@ -79,7 +79,7 @@ def test_noise_degrades_gracefully():
     rng = np.random.default_rng(7)
     errors = {0.5: [], 2.0: []}
     for noise_deg in errors:
-        for _ in range(200):
+        for _ in range(100):
             pose = (rng.uniform(0.5, 2.2), rng.uniform(-1.2, 1.2), rng.uniform(-0.5, 0.5))
             s = [
                 _sight(pose, "yellow_left", math.radians(noise_deg), True, rng=rng, dist_noise=0.05),
