@@ -109,3 +109,10 @@ def test_an_unseen_ball_is_lost():
     ball.observe(4.1, (0.2, 0.9), ROBOT)
     est = ball.estimate()
     assert (est.x_m, est.y_m) == pytest.approx(robot_to_field(ROBOT, 0.2, 0.9))
+
+
+def test_non_finite_observation_is_rejected():
+    ball = BallFilter()
+    assert not ball.observe(0.0, (math.nan, 0.2), ROBOT)
+    assert not ball.observe(0.0, (1.0, 0.2), RobotPose(math.inf, 0.0, 0.0))
+    assert not ball.estimate().valid and ball.rejected == 2

@@ -98,3 +98,15 @@ def test_false_posts_missed_detections_and_unknown_sides_still_converge():
     late = errors[errors[:, 0] >= 8.0]
     assert np.median(late[:, 1]) < 0.15
     assert np.median(late[:, 2]) < math.radians(5)
+
+
+def test_broken_and_unknown_percepts_are_ignored():
+    from robotstadium.representations import BeaconPercept
+
+    locator = SelfLocator(seed=5, initial_pose=RobotPose(0.5, 0.5, 0.0, 0.05, 0.05, True))
+    junk = Percepts(0.0, "CameraTop", posts=(GoalPostPercept("yellow", "left", math.nan, 10.0, math.inf),
+                                             GoalPostPercept("green", "left", 0.1, 20.0)),
+                    beacons=(BeaconPercept("beacon_middle", 0.2, 30.0),))
+    pose = locator.update(Odometry(), (junk,))
+    assert math.isfinite(pose.x_m) and pose.valid
+    assert pose.x_m == pytest.approx(0.5, abs=0.1)

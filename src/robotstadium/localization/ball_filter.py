@@ -124,6 +124,9 @@ class BallFilter:
 
     def observe(self, time_s: float, ball_robot_xy_m: tuple[float, float], pose: RobotPose) -> bool:
         """Fuse one observation; False when it was rejected as noise (or held as a possible jump)."""
+        if not all(math.isfinite(v) for v in (*ball_robot_xy_m, pose.x_m, pose.y_m, pose.theta_rad)):
+            self.rejected += 1
+            return False
         z = np.array(robot_to_field(pose, *ball_robot_xy_m))
         r = self.measurement_covariance(ball_robot_xy_m, pose)
         if not self.initialised or time_s - self.last_seen_s > self.config.lost_after_s:

@@ -8,6 +8,7 @@ a goal from the field side, where the attacker's left post is the one further le
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, replace
 from typing import Literal
 
@@ -81,19 +82,19 @@ def candidate_names(colour: str, side: str) -> tuple[str, ...]:
 
 
 def sightings_from_percepts(percepts: Percepts, field: FieldConfig = DEFAULT_FIELD) -> list[LandmarkSighting]:
-    """Unambiguous landmark sightings in one frame (posts of unknown side that stay unknown skipped)."""
+    """Unambiguous landmark sightings in one frame: posts whose side stays unknown, unknown names
+    and non-finite bearings are left out; a non-finite or non-positive distance is dropped."""
     marks = field_landmarks(field)
     out: list[LandmarkSighting] = []
     posts = frame_posts(percepts)
-    for post, side in zip(posts, resolved_sides(posts)):
-        if side not in ("left", "right"):
-            continue
-        mark = marks[f"{post.colour}_{side}"]
-        view = camera_ground_offset_m(*post_head_angles(percepts, post), percepts.camera)
-        out.append(LandmarkSighting(mark.x_m, mark.y_m, post.bearing_rad, post.distance_m, view))
     view = camera_ground_offset_m(percepts.head_yaw_rad, percepts.head_pitch_rad, percepts.camera)
-    for beacon in percepts.beacons:
-        if beacon.name in marks:
-            mark = marks[beacon.name]
-            out.append(LandmarkSighting(mark.x_m, mark.y_m, beacon.bearing_rad, beacon.distance_m, view))
+    seen = [(f"{p.colour}_{side}", p.bearing_rad, p.distance_m, camera_ground_offset_m(*post_head_angles(percepts, p), percepts.camera))
+            for p, side in zip(posts, resolved_sides(posts))]
+    seen += [(b.name, b.bearing_rad, b.distance_m, view) for b in percepts.beacons]
+    for name, bearing, distance, viewpoint in seen:
+        if name not in marks or not math.isfinite(bearing):
+            continue
+        if distance is not None and not (math.isfinite(distance) and distance > 0.0):
+            distance = None
+        out.append(LandmarkSighting(marks[name].x_m, marks[name].y_m, bearing, distance, viewpoint))
     return out

@@ -166,8 +166,10 @@ class SelfLocator:
             measurements.append(((beacon.name,), beacon.bearing_rad, beacon.distance_m, view))
         for names, bearing, distance, view in measurements:
             marks = [self._marks[n] for n in names if n in self._marks]
-            if not marks:
-                continue
+            if not marks or not math.isfinite(bearing):
+                continue  # an unknown landmark name or a broken bearing says nothing
+            if distance is not None and not (math.isfinite(distance) and distance > 0.0):
+                distance = None
             lik = np.max([pm.landmark_likelihood(self.particles, (m.x_m, m.y_m), bearing, distance, view, sensor)
                           for m in marks], axis=0)
             fits.append(float(self.weights @ lik))
