@@ -103,6 +103,7 @@ class SelfLocator:
         self._odometry: Odometry | None = None
         self._fallen = "upright"
         self._w_slow = self._w_fast = None
+        self._memory.clear()  # sightings from before a reset belong to another story
         self._pose = self._estimate(recluster=True)
 
     @property
