@@ -3,9 +3,9 @@
 Far from the kick stance the robot walks with velocities, steered every tick towards the stance
 (or a detour around the ball). Near it, it asks the motion for `walk_to` steps: a relative target
 that the walk reaches to a centimetre on odometry, computed from the ball percept itself, so the
-walk's own latency cannot make the last centimetres oscillate. After each step the robot stands
-and judges the ball's position only when still; another step follows when it is still off the
-spot, and a step is replanned at once when the ball is not where the plan expects it.
+walk's own latency cannot make the last centimetres oscillate. The robot stops, judges the ball's
+position once standing still, and steps from the standstill; after each step (or when the ball is
+not where the step expects it) it stands and judges again.
 """
 
 from __future__ import annotations
@@ -42,25 +42,31 @@ def fine_step_target(s: Situation, m: BehaviorMemory, c: FieldPlayerConfig, fiel
     return bx - (cos * want[0] - sin * want[1]), by - (sin * want[0] + cos * want[1]), dtheta
 
 
+def _stand_and_judge(s, m, look: HeadRequest) -> MotionRequest:
+    m.settled = True
+    m.new_request()
+    return MotionRequest("stand", head=look, request_id=m.request_id)
+
+
 def _fine_step(s, m, c, field, look: HeadRequest) -> MotionRequest:
-    """Step, stand, look: a walk_to step from the ball percept, then a stand, and only once the
-    robot stands still is the ball's position judged (the walk sways the torso by centimetres)."""
+    """Stand, judge, step: the ball's position is judged only while the robot stands still (the
+    walk sways the torso by centimetres), and every walk_to step starts from a standstill (one
+    asked for while walking may never arrive)."""
     if m.settled:
         if not s.motion_finished(m.request_id) or kick_plan.tolerance_error(s, m, c, field) < 1.0:
             # still settling, or on the spot: kick_plan.positioned fires T10 after the hold time
             return MotionRequest("stand", head=look, request_id=m.request_id)
-        m.settled, m.fine_request_id = False, -1  # off the spot: one more step
-    expected = carry_point(m.fine_plan_ball, m.fine_plan_odometry, s.motion.odometry) if m.fine_plan_ball else None
-    ball_moved = expected is not None and math.dist(expected, s.ball_rel) > c.fine_replan_m
-    if m.fine_request_id == m.request_id and s.motion_finished(m.request_id) and not ball_moved:
-        m.settled = True  # the step is done: stand, then judge
-        m.new_request()
-        return MotionRequest("stand", head=look, request_id=m.request_id)
-    if m.fine_request_id != m.request_id or ball_moved:
+        m.settled = False  # off the spot: one step from here
         m.new_request()
         m.fine_request_id = m.request_id
-        m.fine_plan_ball, m.fine_plan_odometry = s.ball_rel, s.motion.odometry
+        m.fine_plan_ball, m.fine_plan_odometry, m.fine_started_s = s.ball_rel, s.motion.odometry, s.time_s
         m.fine_target = fine_step_target(s, m, c, field)
+    elif m.fine_request_id != m.request_id:
+        return _stand_and_judge(s, m, look)  # just came near, walking: stop first
+    expected = carry_point(m.fine_plan_ball, m.fine_plan_odometry, s.motion.odometry)
+    ball_moved = math.dist(expected, s.ball_rel) > c.fine_replan_m
+    if s.motion_finished(m.request_id) or ball_moved or s.time_s - m.fine_started_s > c.fine_step_timeout_s:
+        return _stand_and_judge(s, m, look)
     dx, dy, dtheta = m.fine_target
     return MotionRequest("walk_to", dx_m=dx, dy_m=dy, dtheta_rad=dtheta, head=look, request_id=m.request_id)
 

@@ -49,6 +49,7 @@ class BehaviorMemory:
     fine_plan_ball: Point | None = None  # the ball (robot frame) that step was planned on ...
     fine_plan_odometry: Odometry = field(default_factory=Odometry)  # ... at this odometry
     fine_target: tuple[float, float, float] = (0.0, 0.0, 0.0)
+    fine_started_s: float = 0.0
     plan_ball: Point | None = None  # the ball position the current approach is built on
     replans: int = 0
 
