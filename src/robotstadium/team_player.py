@@ -40,7 +40,7 @@ except ImportError:  # pragma: no cover - depends on the checkout
 
 #: slow and turn-then-walk: the walk falls at >= 0.30 m/s and in fast curves (SPEC 4a)
 CAUTIOUS_WALK = replace(WalkControlConfig(), max_vx_mps=0.15, max_vy_mps=0.05, max_vtheta_radps=0.45,
-                        walk_heading_gate_rad=math.radians(25.0))
+                        turn_gain_per_s=0.8, walk_heading_gate_rad=math.radians(25.0))
 #: the role automata walk as cautiously in a match: a fall costs a removal while get-ups are weak
 MATCH_FIELD_PLAYER = replace(DEFAULT_FIELD_PLAYER, walk=CAUTIOUS_WALK)
 #: the supporter's own kick-off spot on the side it walks in from, so READY's walk is short
@@ -67,6 +67,7 @@ class TeamPlayerConfig:
     arrive_rad: float = 0.25
     leave_m: float = 0.30  # a standing robot walks again only beyond this (no dithering)
     leave_rad: float = 0.6
+    heading_deadband_rad: float = math.radians(10.0)  # walking to a spot, smaller errors are left alone
     spot_std_xy_m: float = 0.10  # how well the referee's hand puts a robot on its spot
     spot_std_theta_rad: float = 0.15
 
@@ -181,11 +182,14 @@ class TeamPlayer(Player):
         others = claims_from_messages(heard, c.goalkeeper_number)
         if not others:
             return "striker"  # nobody heard: the paper's single player
-        mine = RoleClaim(c.player_number, self._time_to_ball(), self.role == "striker", inputs.motion.fallen != "upright")
+        mine = RoleClaim(c.player_number, self._time_to_ball(t), self.role == "striker", inputs.motion.fallen != "upright")
         return "striker" if choose_striker(others + [mine], c.roles) == c.player_number else "supporter"
 
-    def _time_to_ball(self) -> float:
-        return time_to_ball_s(self.pose, self.ball, self.status.fallen == "upright", self.team_config.roles)
+    def _time_to_ball(self, t: float) -> float:
+        """From our own ball, or a teammate's when we do not see it (at the kick-off the ball lies
+        below the striker's top camera, while the supporter sees it from behind)."""
+        ball = team_ball(self.ball, self.mates.heard_from(t), t, self.team_config.roles)
+        return time_to_ball_s(self.pose, ball, self.status.fallen == "upright", self.team_config.roles)
 
     # --- motion requests ---------------------------------------------------------------------------
     def _go_to(self, pose: RobotPose, target_xy: tuple[float, float], heading_rad: float) -> MotionRequest:
@@ -207,6 +211,8 @@ class TeamPlayer(Player):
         w = c.walk
         if math.hypot(*rel) > w.face_target_beyond_m:
             vx, vy, vth = walk_velocities(rel, None, w)  # turn to face the spot, then walk straight
+            if abs(math.atan2(rel[1], rel[0])) < c.heading_deadband_rad:
+                vth = 0.0  # the torso sways in yaw with every step: chasing the sway makes it worse
         elif math.hypot(*rel) > c.arrive_m:
             vx, vy, vth = walk_velocities(rel, 0.0, w)  # the last steps without turning
         else:  # on the spot: turn in place (sideways steps while turning topple the walk)
@@ -263,7 +269,7 @@ class TeamPlayer(Player):
             pose_x_m=_clip(pose.x_m), pose_y_m=_clip(pose.y_m), pose_theta_rad=math.remainder(_clip(pose.theta_rad), 2 * math.pi),
             pose_valid=pose.valid, ball_x_m=_clip(ball.x_m), ball_y_m=_clip(ball.y_m), ball_valid=ball.valid,
             ball_age_s=min(60.0, max(0.0, t - ball.last_seen_s)) if ball.valid else 60.0,
-            role=intent, time_to_ball_s=self._time_to_ball(),
+            role=intent, time_to_ball_s=self._time_to_ball(t),
             fallen=self.status.fallen != "upright", sequence=self._sequence,
         )
 

@@ -129,19 +129,26 @@ def match(
     seed: int = typer.Option(0, "--seed"),
     out: Optional[Path] = typer.Option(None, "--out", help="folder for video, events, score"),
     no_video: bool = typer.Option(False, "--no-video"),
+    players_per_team: int = typer.Option(3, "--players-per-team", help="1..3 (with 2 or 3, player 1 keeps goal)"),
+    camera_fps: float = typer.Option(15.0, "--camera-fps", help="frames per second per robot (1..30)"),
     json_out: bool = typer.Option(False, "--json"),
 ) -> None:
     """Two teams of three (cyan against magenta), refereed by the simulated GameController."""
     if not (math.isfinite(half_s) and 1.0 <= half_s <= 3600):
         _fail(f"--half-s must be in [1, 3600], got {half_s}")
+    if not 1 <= players_per_team <= 3:
+        _fail(f"--players-per-team must be 1..3, got {players_per_team}")
+    if not (math.isfinite(camera_fps) and 1.0 <= camera_fps <= 30.0):
+        _fail(f"--camera-fps must be in [1, 30], got {camera_fps}")
     from rich.console import Console
     from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
 
     from robotstadium.experiments.match import MatchConfig, run_match
 
     out_dir = out or Path("runs") / ("match-" + time.strftime("%Y%m%d-%H%M%S"))
-    cfg = MatchConfig(half_s=half_s, seed=seed, video=not no_video, out_dir=out_dir)
-    total = 2 * half_s + 60.0
+    cfg = MatchConfig(half_s=half_s, seed=seed, video=not no_video, out_dir=out_dir,
+                      players_per_team=players_per_team, camera_fps=camera_fps)
+    total = 2 * half_s + 70.0  # two halves, and INITIAL, READY, SET before each
     try:
         with Progress(TextColumn("[bold]match"), BarColumn(), TextColumn("{task.fields[score]}  {task.completed:.0f} s sim"),
                       TimeElapsedColumn(), console=Console(stderr=True), transient=True) as bar:
