@@ -79,15 +79,15 @@ def triangulation_figures(samples: int = 200) -> dict:
         d, a = pose_error(fix.pose, truth)
         err_m.append(d)
         err_deg.append(math.degrees(a))
-        if max(math.hypot(s.x_m - truth[0], s.y_m - truth[1]) for s in sightings) <= 2.0:
+        if max(math.hypot(s.x_m - truth[0], s.y_m - truth[1]) for s in sightings) <= 3.0:
             near_m.append(d)
     return {
         "triangulation_error_m_median": round(float(np.median(err_m)), 3),
         "triangulation_error_deg_median": round(float(np.median(err_deg)), 2),
         "triangulation_ms_median": round(float(np.median(call_ms)), 2),
         # the geometry, not the solver, limits a far fix: two posts 1.6 m apart seen from 4 m
-        "triangulation_error_m_median_within_2m": round(float(np.median(near_m)), 3) if near_m else None,
-        "triangulation_samples_within_2m": len(near_m),
+        "triangulation_error_m_median_within_3m": round(float(np.median(near_m)), 3) if near_m else None,
+        "triangulation_samples_within_3m": len(near_m),
     }
 
 

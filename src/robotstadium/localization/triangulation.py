@@ -44,7 +44,7 @@ class LandmarkSighting:
 
 @dataclass(frozen=True)
 class TriangulationConfig:
-    arc_samples: int = 720
+    arc_samples: int = 360  # per circle; the solver refines between samples
     bearing_std_rad: float = math.radians(2.0)
     distance_std_rel: float = 0.10  # a post's foot distance is good to about 10 %
     iterations: int = 10
@@ -115,20 +115,37 @@ def arc_viewpoints(a: LandmarkSighting, b: LandmarkSighting, samples: int) -> np
     return points[on_arc & away]
 
 
-def _residuals(params: np.ndarray, sightings: Sequence[LandmarkSighting], config: TriangulationConfig) -> np.ndarray:
-    """Whitened residuals of poses (k, 3) against every measurement: (k, m), all sightings at once."""
-    marks = np.array([(s.x_m, s.y_m, *s.viewpoint_xy_m, s.bearing_rad) for s in sightings])
+@dataclass(frozen=True, eq=False)
+class _Measured:
+    """The sightings as arrays, built once per fix: the solver evaluates residuals dozens of times."""
+
+    marks: np.ndarray  # (m, 5): landmark x, y, viewpoint x, y, bearing
+    ranged: np.ndarray  # indices of the sightings with a distance
+    distance_m: np.ndarray
+    bearing_std_rad: float
+    distance_std_m: np.ndarray
+
+    @staticmethod
+    def of(sightings: Sequence[LandmarkSighting], config: TriangulationConfig) -> "_Measured":
+        marks = np.array([(s.x_m, s.y_m, *s.viewpoint_xy_m, s.bearing_rad) for s in sightings])
+        ranged = np.array([i for i, s in enumerate(sightings) if s.distance_m is not None], dtype=int)
+        measured = np.array([sightings[i].distance_m for i in ranged], dtype=float)
+        return _Measured(marks, ranged, measured, config.bearing_std_rad,
+                         config.distance_std_rel * np.maximum(measured, 0.1))
+
+
+def _residuals(params: np.ndarray, m: _Measured) -> np.ndarray:
+    """Whitened residuals of poses (k, 3) against every measurement: (k, measurements)."""
     x, y, th = params[:, 0:1], params[:, 1:2], params[:, 2:3]
     c, s_ = np.cos(th), np.sin(th)
+    marks = m.marks
     px = x + c * marks[:, 2] - s_ * marks[:, 3]
     py = y + s_ * marks[:, 2] + c * marks[:, 3]
-    bearing = wrap_rad(np.arctan2(marks[:, 1] - py, marks[:, 0] - px) - th - marks[:, 4]) / config.bearing_std_rad
-    ranged = [i for i, s in enumerate(sightings) if s.distance_m is not None]
-    if not ranged:
+    bearing = wrap_rad(np.arctan2(marks[:, 1] - py, marks[:, 0] - px) - th - marks[:, 4]) / m.bearing_std_rad
+    if len(m.ranged) == 0:
         return bearing
-    measured = np.array([sightings[i].distance_m for i in ranged])
-    dist = np.hypot(marks[ranged, 0] - x, marks[ranged, 1] - y)
-    return np.concatenate([bearing, (dist - measured) / (config.distance_std_rel * np.maximum(measured, 0.1))], axis=1)
+    dist = np.hypot(marks[m.ranged, 0] - x, marks[m.ranged, 1] - y)
+    return np.concatenate([bearing, (dist - m.distance_m) / m.distance_std_m], axis=1)
 
 
 def arc_poses(points: np.ndarray, a: LandmarkSighting, b: LandmarkSighting) -> np.ndarray:
@@ -145,7 +162,7 @@ def arc_poses(points: np.ndarray, a: LandmarkSighting, b: LandmarkSighting) -> n
     return np.stack([x, y, th], axis=1)
 
 
-def _refine(start: np.ndarray, sightings, config: TriangulationConfig) -> tuple[np.ndarray, np.ndarray]:
+def _refine(start: np.ndarray, m: _Measured, config: TriangulationConfig) -> tuple[np.ndarray, np.ndarray]:
     """Levenberg-Marquardt on (x, y, theta): the pose and its covariance.
 
     Damped, and a step is kept only when it lowers the cost: with as many measurements as
@@ -154,17 +171,17 @@ def _refine(start: np.ndarray, sightings, config: TriangulationConfig) -> tuple[
     p = start.astype(float).copy()
     eps = np.full(3, 1e-6)
     damping = 1e-3
-    cost = float(np.sum(_residuals(p[None], sightings, config) ** 2))
+    cost = float(np.sum(_residuals(p[None], m) ** 2))
     normal = np.eye(3)
     for _ in range(config.iterations):
         trial = np.vstack([p, p + np.diag(eps)])
-        r = _residuals(trial, sightings, config)
+        r = _residuals(trial, m)
         jac = ((r[1:] - r[0]) / eps[:, None]).T  # (m, 3)
         normal = jac.T @ jac
         step = np.linalg.solve(normal + damping * (np.diag(np.diag(normal)) + 1e-9 * np.eye(3)), -jac.T @ r[0])
         candidate = p + step
         candidate[2] = float(wrap_rad(candidate[2]))
-        new_cost = float(np.sum(_residuals(candidate[None], sightings, config) ** 2))
+        new_cost = float(np.sum(_residuals(candidate[None], m) ** 2))
         if new_cost < cost:
             converged = cost - new_cost < 1e-8 * (1.0 + cost) or np.max(np.abs(step)) < 1e-7
             p, cost, damping = candidate, new_cost, damping / 10
@@ -179,14 +196,15 @@ def _refine(start: np.ndarray, sightings, config: TriangulationConfig) -> tuple[
 
 def _resect(poses: np.ndarray, sightings, prior: RobotPose | None, config: TriangulationConfig) -> Triangulation:
     """Best arc pose by every measurement, refined; a rival minimum far from it is reported."""
-    cost = np.sum(_residuals(poses, sightings, config) ** 2, axis=1)
+    m = _Measured.of(sightings, config)
+    cost = np.sum(_residuals(poses, m) ** 2, axis=1)
     first = int(np.argmin(cost))
     far = np.hypot(*(poses[:, :2] - poses[first, :2]).T) > config.rival_separation_m
     starts = [poses[first]] + ([poses[far][int(np.argmin(cost[far]))]] if far.any() else [])
     fits = []
     for start in starts:
-        pose, cov = _refine(start, sightings, config)
-        fits.append((float(np.sum(_residuals(pose[None], sightings, config) ** 2)), pose, cov))
+        pose, cov = _refine(start, m, config)
+        fits.append((float(np.sum(_residuals(pose[None], m) ** 2)), pose, cov))
     fits.sort(key=lambda f: f[0])
     ambiguous = (
         len(fits) == 2
@@ -201,7 +219,7 @@ def _resect(poses: np.ndarray, sightings, prior: RobotPose | None, config: Trian
     if ambiguous:
         gap = float(np.hypot(*(fits[1][1][:2] - best[:2])))
         std_xy = max(std_xy, gap / 2)
-    rms = math.sqrt(chi2 / _residuals(best[None], sightings, config).shape[1])
+    rms = math.sqrt(chi2 / _residuals(best[None], m).shape[1])
     return Triangulation(RobotPose(*map(float, best), std_xy, std_th, True), "resection", rms, ambiguous)
 
 
