@@ -110,3 +110,12 @@ def test_broken_and_unknown_percepts_are_ignored():
     pose = locator.update(Odometry(), (junk,))
     assert math.isfinite(pose.x_m) and pose.valid
     assert pose.x_m == pytest.approx(0.5, abs=0.1)
+
+
+def test_an_odometry_restart_is_not_a_walk():
+    locator = SelfLocator(seed=2, initial_pose=RobotPose(1.0, -0.5, 0.5, 0.02, 0.02, True))
+    locator.update(Odometry(5.0, 3.0, 1.0))
+    pose = locator.update(Odometry(0.0, 0.0, 0.0))  # the motion layer started counting again
+    assert pose.x_m == pytest.approx(1.0, abs=0.05) and pose.y_m == pytest.approx(-0.5, abs=0.05)
+    pose = locator.update(Odometry(0.1, 0.0, 0.0))  # and a real step after it counts
+    assert pose.x_m == pytest.approx(1.0 + 0.1 * math.cos(0.5), abs=0.03)
