@@ -159,3 +159,19 @@ def test_scores_with_noisy_percepts_and_pose(seed):
     run(world, behavior, lambda w, b: w.goal is not None, max_time_s=60.0)
     assert world.goal == "yellow"
     _assert_kicks_toward_goal(world)
+
+
+def test_no_walking_right_after_a_kick_and_speeds_ramp_up():
+    world = ToyWorld(RobotPose(-1.0, 0.0, 0.0), (0.5, 0.3))
+    behavior = FieldPlayerBehavior()
+    trace = run(world, behavior, lambda w, b: w.goal is not None, max_time_s=60.0)
+    kicked = next(r.time_s for r in behavior.log if r.event == "T11")
+    settle = behavior.config.settle_after_motion_s
+    walks = [(t, q) for t, state, q in trace if q.kind == "walk"]
+    assert walks and not any(kicked <= t < kicked + settle for t, _ in walks)
+    accel = behavior.config.walk.accel_mps2
+    for (t0, a), (t1, b) in zip(walks, walks[1:]):
+        if a.request_id == b.request_id:
+            assert abs(b.vx_mps - a.vx_mps) <= accel * (t1 - t0) + 1e-9
+    firsts = [q for (_, p), (_, q) in zip(walks, walks[1:]) if p.request_id != q.request_id]
+    assert all(abs(q.vx_mps) <= accel * 0.011 for q in firsts)  # a new walk starts from a standstill

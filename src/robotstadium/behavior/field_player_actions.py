@@ -41,6 +41,8 @@ def enter(state: str, event: str | None, s: Situation, m: BehaviorMemory, c: Fie
         m.start_phase("turn", s.time_s)
         m.turn_rad = sign * c.goal_search_turn_rad
     elif state == "E1":
+        if event in ("T11", "T13"):  # a kick or a get-up has just ended: settle before walking
+            m.no_walk_until_s = s.time_s + c.settle_after_motion_s
         m.posts.clear()
         m.located, m.attempts = None, 0
         _start_sweep(s, m, c)
@@ -116,7 +118,7 @@ def act_e5(s, m, c, field) -> MotionRequest:
         return MotionRequest("stand", head=look, request_id=m.request_id)
     if s.pose is None or s.ball_field is None:  # never localised: straight at the ball
         vx, vy, vth = walk_velocities(s.ball_rel, None, c.walk)
-        return walk(s, m, vx, vy, vth, look)
+        return walk(s, m, vx, vy, vth, look, c.walk)
     robot = (s.pose.x_m, s.pose.y_m)
     target = _approach_target(robot, m.plan_ball, c, field, s.attack_colour) if m.plan_ball else None
     # Replan when the ball has moved away from the plan, or when the plan's end is reached with
@@ -128,7 +130,7 @@ def act_e5(s, m, c, field) -> MotionRequest:
         target = _approach_target(robot, m.plan_ball, c, field, s.attack_colour)
     direction = kick_direction_rad(m.plan_ball, field, s.attack_colour)
     vx, vy, vth = walk_velocities(field_to_robot(s.pose, *target), wrap_rad(direction - s.pose.theta_rad), c.walk)
-    return walk(s, m, vx, vy, vth, look)
+    return walk(s, m, vx, vy, vth, look, c.walk)
 
 
 def _look_for_first_post(s, m, c, field) -> MotionRequest | None:

@@ -68,6 +68,7 @@ class FieldPlayerConfig:
     max_post_correction_rad: float = 15.0 * DEG  # larger: the sighting is not that post
     # --- kick and get-up (E7, E8) ----------------------------------------------------------
     kick_timeout_s: float = 8.0
+    settle_after_motion_s: float = 1.0  # no walking this long after a kick or a get-up
     kick_retry_s: float = 0.5  # a refused kick is asked again after this
     get_up_timeout_s: float = 15.0
     # --- engine ----------------------------------------------------------------------------

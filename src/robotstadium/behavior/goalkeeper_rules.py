@@ -97,7 +97,7 @@ def _walk_to(s: Situation, spot: tuple[float, float], face: float, c: Goalkeeper
     if math.hypot(*target) < c.position_deadband_m and abs(face) < c.face_ball_deadband_rad:
         return MotionRequest("stand", head=look, request_id=m.request_id)
     vx, vy, vth = walk_velocities(target, face, c.common.walk)
-    return walk(s, m, vx, vy, vth, look)
+    return walk(s, m, vx, vy, vth, look, c.common.walk)
 
 
 def act(s: Situation, m: BehaviorMemory, c: GoalkeeperConfig, field: FieldConfig) -> MotionRequest:
@@ -124,7 +124,7 @@ def act(s: Situation, m: BehaviorMemory, c: GoalkeeperConfig, field: FieldConfig
         y_max = field.post_centre_y_m
         lateral = field_to_robot(s.pose, s.pose.x_m, min(max(crossing[0], -y_max), y_max))[1]
         vy = max(-c.block_vy_mps, min(c.block_vy_mps, cc.walk.position_gain_per_s * 3.0 * lateral))
-        return walk(s, m, 0.0, vy, 0.0, look)
+        return walk(s, m, 0.0, vy, 0.0, look, c.common.walk)
     # G4: step to the ball and kick it towards the opponents' goal, away from one's own.
     if m.phase == "approach" and kick_plan.positioned(s, m, cc, field) is not None:
         m.start_phase("kick", s.time_s)

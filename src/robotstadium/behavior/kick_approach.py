@@ -16,20 +16,33 @@ from robotstadium.behavior import head, kick_plan
 from robotstadium.behavior.field_player_config import FieldPlayerConfig
 from robotstadium.behavior.geometry import carry_point, detour_waypoint, field_to_robot, kick_direction_rad
 from robotstadium.behavior.situation import BehaviorMemory, Situation
-from robotstadium.behavior.walk_control import walk_velocities
+from robotstadium.behavior.walk_control import WalkControlConfig, walk_velocities
 from robotstadium.field import FieldConfig
 from robotstadium.representations import HeadRequest, MotionRequest
 
 
-def walk(s: Situation, m: BehaviorMemory, vx: float, vy: float, vtheta: float, look: HeadRequest) -> MotionRequest:
-    """A velocity walk under the current request id, renewed when the motion reports it finished.
+def _ramp(value: float, previous: float, step: float) -> float:
+    return min(max(value, previous - step), previous + step)
 
-    A velocity walk never ends by itself; if the motion says the request is done (a stand came in
-    between, say), the same id would be ignored from then on, so a new one starts the walk again.
-    """
-    if s.motion_finished(m.request_id):
-        m.new_request()
-    return MotionRequest("walk", vx, vy, vtheta, head=look, request_id=m.request_id)
+
+def walk(s: Situation, m: BehaviorMemory, vx: float, vy: float, vtheta: float, look: HeadRequest,
+         c: WalkControlConfig) -> MotionRequest:
+    """A velocity walk: not before the robot has settled after a kick or a get-up, speeding up
+    gently (an abrupt start from a standstill topples it backwards), under one request id that is
+    renewed when the motion reports it finished (it would ignore the same id from then on)."""
+    if s.time_s < m.no_walk_until_s:
+        m.walk_command = None
+        return MotionRequest("stand", head=look, request_id=m.request_id)
+    if m.walk_command is None or m.walk_request_id != m.request_id or s.motion_finished(m.request_id):
+        m.new_request()  # a fresh walk (another request came in between), from a standstill
+        m.walk_request_id = m.request_id
+        m.walk_command, m.walk_command_s = (0.0, 0.0, 0.0), s.time_s
+    dt = max(0.0, s.time_s - m.walk_command_s)
+    px, py, pth = m.walk_command
+    linear, angular = c.accel_mps2 * dt, c.angular_accel_radps2 * dt
+    command = (_ramp(vx, px, linear), _ramp(vy, py, linear), _ramp(vtheta, pth, angular))
+    m.walk_command, m.walk_command_s = command, s.time_s
+    return MotionRequest("walk", *command, head=look, request_id=m.request_id)
 
 
 def fine_step_target(s: Situation, m: BehaviorMemory, c: FieldPlayerConfig, field: FieldConfig) -> tuple[float, float, float]:
@@ -90,7 +103,7 @@ def step_to_kick(s, m, c, field) -> MotionRequest:
     goal_point = detour if detour is not None else (stance.x_m, stance.y_m)
     target = field_to_robot(s.pose, *goal_point)
     vx, vy, vth = walk_velocities(target, kick_plan.heading_error_rad(s, m, c, field), c.walk)
-    return walk(s, m, vx, vy, vth, look)
+    return walk(s, m, vx, vy, vth, look, c.walk)
 
 
 def kick_request(s, m, c) -> MotionRequest:

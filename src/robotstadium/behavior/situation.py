@@ -50,6 +50,10 @@ class BehaviorMemory:
     fine_plan_odometry: Odometry = field(default_factory=Odometry)  # ... at this odometry
     fine_target: tuple[float, float, float] = (0.0, 0.0, 0.0)
     fine_started_s: float = 0.0
+    no_walk_until_s: float = -math.inf  # settling after a kick or a get-up
+    walk_command: tuple[float, float, float] | None = None  # the last velocity walk sent ...
+    walk_command_s: float = 0.0  # ... when, ...
+    walk_request_id: int = -1  # ... and under which request id
     plan_ball: Point | None = None  # the ball position the current approach is built on
     replans: int = 0
 

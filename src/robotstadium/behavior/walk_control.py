@@ -26,6 +26,8 @@ class WalkControlConfig:
     slow_down_within_m: float = 0.4  # forward speed ramps down inside this distance
     #: at the full turn rate the forward speed is cut by this fraction: fast curves topple a Nao
     turn_slowdown: float = 0.5
+    accel_mps2: float = 0.3  # requested speeds change at most this fast
+    angular_accel_radps2: float = 1.5
 
 
 def _clip(value: float, low: float, high: float) -> float:
