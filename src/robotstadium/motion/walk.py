@@ -33,7 +33,7 @@ from robotstadium.representations import SensorFrame
 @dataclass(frozen=True)
 class WalkConfig:
     dt_s: float = 0.01
-    step_duration_s: float = 0.40
+    step_duration_s: float = 0.36  # 0.40 walked 0.16 m/s over 2 m, 0.36 walks 0.175 (0/12 falls)
     double_support_ratio: float = 0.30  # SPEC 4a: 30 % walked, 15 % fell
     start_hold_s: float = 0.20  # the ZMP waits between the feet while the torso lowers
     start_shift_s: float = 0.35  # the first double support: the CoM moves onto the first support
