@@ -21,6 +21,7 @@ from robotstadium.behavior.field_player import FieldPlayerBehavior
 from robotstadium.behavior.inputs import BehaviorInputs, RememberedPost
 from robotstadium.field import DEFAULT_FIELD, FieldConfig
 from robotstadium.localization.ball_filter import BallFilter
+from robotstadium.localization.camera_geometry import camera_ground_offset_m
 from robotstadium.localization.self_locator import SelfLocator
 from robotstadium.localization.triangulation import LandmarkSighting, carry_sighting, triangulate
 from robotstadium.motion.engine import MotionEngine
@@ -51,16 +52,22 @@ class PlayerDebug:
     transition_counts: dict
 
 
-def make_triangulator(field: FieldConfig):
-    """E2's triangulation: the remembered posts, carried to now by odometry, -> field pose."""
+def make_triangulator(field: FieldConfig, prior=lambda: None):
+    """E2's triangulation: the remembered posts, carried to now by odometry, -> field pose.
+
+    Bearings are taken from the camera's point on the ground (it moves with the head), and the
+    self-locator's pose, when it has one, picks between the two poses that fit two bearings and
+    one distance equally well."""
 
     def triangulator(posts: Sequence[RememberedPost], colour: str, odometry_now: Odometry) -> RobotPose | None:
         sightings = []
         for post in posts:
             x, y = field.goal_posts(colour)[post.side]
-            seen = LandmarkSighting(x, y, post.bearing_rad, post.distance_m)
+            viewpoint = camera_ground_offset_m(post.head_yaw_rad, post.head_pitch_rad)
+            seen = LandmarkSighting(x, y, post.bearing_rad, post.distance_m, viewpoint_xy_m=viewpoint)
             sightings.append(carry_sighting(seen, post.odometry, odometry_now))
-        result = triangulate(sightings, field=field)
+        guess = prior()
+        result = triangulate(sightings, prior=guess if guess is not None and guess.valid else None, field=field)
         return None if result is None else result.pose
 
     return triangulator
@@ -78,7 +85,7 @@ class Player:
         self.perceptor = make_percept_provider(config.perception, oracle=perceptor)
         self.self_locator = SelfLocator(field_config=field)
         self.ball_filter = BallFilter()
-        self.behavior = FieldPlayerBehavior(field=field, triangulator=make_triangulator(field))
+        self.behavior = FieldPlayerBehavior(field=field, triangulator=make_triangulator(field, lambda: self.pose))
         self.motion = MotionEngine()
         self.status = MotionStatus(motion="stand", done=True)
         self.pose = self.self_locator.pose
