@@ -11,8 +11,7 @@ from robotstadium.behavior.field_player_actions import ACTIONS, enter
 from robotstadium.behavior.field_player_config import DEFAULT_FIELD_PLAYER, FieldPlayerConfig
 from robotstadium.behavior.field_player_guards import GUARDS, fallen
 from robotstadium.behavior.field_player_table import FIELD_PLAYER_TABLE
-from robotstadium.behavior.inputs import BehaviorInputs, Triangulator
-from robotstadium.behavior.localize import localization_triangulator
+from robotstadium.behavior.inputs import BehaviorInputs, Triangulator, localization_triangulator
 from robotstadium.behavior.situation import BehaviorMemory, Situation
 from robotstadium.behavior.table_behavior import Fired, TableBehavior
 from robotstadium.field import DEFAULT_FIELD, FieldConfig

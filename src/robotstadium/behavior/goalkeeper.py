@@ -3,20 +3,141 @@
 It stays in its goal area, stands on the line between the ball and its goal centre, side-steps
 to block a shot (a fast ball whose path crosses the goal mouth, from the ball filter's velocity)
 and clears a ball that lies in its area with a kick towards the opponents' goal.
+
+Same split as the field player's: a guard (`decide`) returns (event, cause) or None; an action
+(`act`) returns the MotionRequest. Sweeps, ball tracking, the kick stance and the get-up are the
+field player's own routines, called with the keeper's common configuration. There is no dive in
+the motion set: a block is the fastest side-step.
 """
 
 from __future__ import annotations
 
 import math
 
-from robotstadium.behavior import goalkeeper_rules
-from robotstadium.behavior.goalkeeper_config import DEFAULT_GOALKEEPER, GoalkeeperConfig, guard_spot, own_colour
+from robotstadium.behavior import head, kick_plan
+from robotstadium.behavior.field_player_actions import LEVEL_HEAD
+from robotstadium.behavior.field_player_guards import (ball_cause, ball_seen_in_state, fallen_cause, pass_done,
+                                                       stood_up_cause)
+from robotstadium.behavior.geometry import field_to_robot
+from robotstadium.behavior.goalkeeper_config import (DEFAULT_GOALKEEPER, GoalkeeperConfig, field_sign, guard_spot,
+                                                     in_goal_area, own_colour, predict_crossing)
 from robotstadium.behavior.goalkeeper_table import GOALKEEPER_TABLE
 from robotstadium.behavior.inputs import BehaviorInputs
+from robotstadium.behavior.kick_approach import kick_request, step_to_kick, walk
 from robotstadium.behavior.situation import BehaviorMemory, Situation
 from robotstadium.behavior.table_behavior import Fired, TableBehavior
+from robotstadium.behavior.walk_control import walk_velocities
 from robotstadium.field import DEFAULT_FIELD, FieldConfig
 from robotstadium.representations import MotionRequest, RobotPose
+
+
+# --- guards --------------------------------------------------------------------------------------
+def shot_on_goal(s: Situation, c: GoalkeeperConfig, field: FieldConfig) -> dict | None:
+    """The ball rolls fast towards the goal mouth and will get there soon: the cause, else None."""
+    if s.ball_field is None or s.ball_age_s > c.common.ball_lost_s:
+        return None
+    own = own_colour(s.attack_colour)
+    vx, vy = s.ball_velocity_mps
+    if -vx * field_sign(own) < c.shot_speed_mps:
+        return None
+    crossing = predict_crossing(s.ball_field, (vx, vy), field.goal_x_m(own), c)
+    if crossing is None:
+        return None
+    y_m, time_s = crossing
+    if abs(y_m) > field.post_centre_y_m + c.shot_margin_m or time_s > c.shot_horizon_s:
+        return None
+    return {"ball_speed_mps": round(math.hypot(vx, vy), 3), "cross_y_m": round(y_m, 3), "cross_in_s": round(time_s, 3)}
+
+
+def decide(s: Situation, m: BehaviorMemory, c: GoalkeeperConfig, field: FieldConfig) -> Fired | None:
+    cause = fallen_cause(s, m, c.common, getting_up=s.state == "G5")
+    if cause:
+        return "K8", cause
+    own = own_colour(s.attack_colour)
+    lost = s.ball_rel is None or s.ball_age_s > c.ball_lost_s
+    if s.state == "G1":
+        if ball_seen_in_state(s):
+            return "K2", ball_cause(s)
+        if pass_done(s, m, c.common):
+            return "K1", {"sweep_index": s.motion.sweep_index}
+    elif s.state in ("G2", "G4"):
+        if lost:
+            return "K3", ball_cause(s)
+        shot = shot_on_goal(s, c, field)
+        if shot:
+            return "K4", shot
+        inside = s.ball_field is not None and in_goal_area(s.ball_field, field, own, c.area_entry_margin_m)
+        if s.state == "G2" and inside:
+            return "K6", ball_cause(s)
+        if s.state == "G4" and s.ball_field is not None and not in_goal_area(s.ball_field, field, own,
+                                                                             c.area_exit_margin_m):
+            return "K7", {**ball_cause(s), "reason": "out_of_area"}
+        if s.state == "G4" and m.phase == "kick" and s.motion_finished(m.request_id) and s.phase_time_s > 0.05:
+            return "K7", {**ball_cause(s), "reason": "kicked", "foot": m.kick_foot}
+    elif s.state == "G3":
+        speed = math.hypot(*s.ball_velocity_mps)
+        if speed < c.stopped_speed_mps or s.time_in_state_s > c.block_timeout_s or not shot_on_goal(s, c, field):
+            return "K5", {**ball_cause(s), "ball_speed_mps": round(speed, 3)}
+    elif s.state == "G5":
+        cause = stood_up_cause(s, m, c.common)
+        if cause:
+            return "K9", cause
+    return None
+
+
+# --- entry and actions ---------------------------------------------------------------------------
+def enter(state: str, event: str | None, s: Situation, m: BehaviorMemory, c: GoalkeeperConfig) -> None:
+    if state == "G1" and event == "K1":  # the motion's sweep goes on with its next pass
+        m.sweep_target += c.common.sweep_positions_per_pass
+        m.pass_started_s = s.time_s
+        return
+    m.start_phase({"G1": "sweep", "G2": "guard", "G3": "block", "G4": "approach", "G5": "get_up"}[state], s.time_s)
+    if state == "G1":
+        m.sweep_target, m.pass_started_s = c.common.sweep_positions_per_pass, s.time_s
+    elif state == "G4":
+        m.kick_style, m.kick_side_sign, m.positioned_since_s, m.settled = "forward", 0.0, None, False
+        m.kick_foot = kick_plan.choose_foot("forward", 0.0, s.ball_rel)
+
+
+def _walk_to(s: Situation, spot: tuple[float, float], face: float, c: GoalkeeperConfig, look, m) -> MotionRequest:
+    target = field_to_robot(s.pose, *spot)
+    if math.hypot(*target) < c.position_deadband_m and abs(face) < c.face_ball_deadband_rad:
+        return MotionRequest("stand", head=look, request_id=m.request_id)
+    vx, vy, vth = walk_velocities(target, face, c.common.walk)
+    return walk(s, m, vx, vy, vth, look, c.common.walk)
+
+
+def act(s: Situation, m: BehaviorMemory, c: GoalkeeperConfig, field: FieldConfig) -> MotionRequest:
+    own = own_colour(s.attack_colour)
+    cc = c.common
+    if s.state == "G5":
+        return MotionRequest("get_up", head=LEVEL_HEAD, request_id=m.request_id)
+    if s.state == "G1":
+        sweep = head.sweep(cc.ball_sweep_pitch_rad)
+        if s.pose is not None and not in_goal_area((s.pose.x_m, s.pose.y_m), field, own, 0.0):
+            return _walk_to(s, guard_spot(None, field, own, c), 0.0, c, sweep, m)  # back into the area
+        return MotionRequest("stand", head=sweep, request_id=m.request_id)
+    look = head.follow_ball(s, m, cc)
+    if s.pose is None or s.ball_rel is None:
+        return MotionRequest("stand", head=look, request_id=m.request_id)
+    if s.state == "G2":
+        face = math.atan2(s.ball_rel[1], s.ball_rel[0])
+        return _walk_to(s, guard_spot(s.ball_field, field, own, c), face, c, look, m)
+    if s.state == "G3":
+        # Side-step to where the ball will cross the keeper's own line (no dive in the motion set).
+        crossing = predict_crossing(s.ball_field, s.ball_velocity_mps, s.pose.x_m, c)
+        if crossing is None:
+            return MotionRequest("stand", head=look, request_id=m.request_id)
+        y_max = field.post_centre_y_m
+        lateral = field_to_robot(s.pose, s.pose.x_m, min(max(crossing[0], -y_max), y_max))[1]
+        vy = max(-c.block_vy_mps, min(c.block_vy_mps, cc.walk.position_gain_per_s * 3.0 * lateral))
+        return walk(s, m, 0.0, vy, 0.0, look, c.common.walk)
+    # G4: step to the ball and kick it towards the opponents' goal, away from one's own.
+    if m.phase == "approach" and kick_plan.positioned(s, m, cc, field) is not None:
+        m.start_phase("kick", s.time_s)
+    if m.phase == "kick":
+        return kick_request(s, m, cc)
+    return step_to_kick(s, m, cc, field)
 
 
 class GoalkeeperBehavior(TableBehavior):
@@ -42,10 +163,10 @@ class GoalkeeperBehavior(TableBehavior):
             self.memory.located_source = "assumed_start"
 
     def decide(self, s: Situation) -> Fired | None:
-        return goalkeeper_rules.decide(s, self.memory, self.config, self.field)
+        return decide(s, self.memory, self.config, self.field)
 
     def enter(self, state: str, event: str | None, s: Situation) -> None:
-        goalkeeper_rules.enter(state, event, s, self.memory, self.config)
+        enter(state, event, s, self.memory, self.config)
 
     def act(self, s: Situation, inputs: BehaviorInputs) -> MotionRequest:
-        return goalkeeper_rules.act(s, self.memory, self.config, self.field)
+        return act(s, self.memory, self.config, self.field)

@@ -10,7 +10,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Callable, Literal
 
-from robotstadium.field import GoalColour
+from robotstadium.field import DEFAULT_FIELD, FieldConfig, GoalColour
 from robotstadium.representations import BallEstimate, MotionStatus, Odometry, Percepts, RobotPose
 
 PostSide = Literal["left", "right"]
@@ -48,3 +48,23 @@ class RememberedPost:
 #: the odometry of now -> a field pose, or None when they fix nothing. Injected, so that the
 #: localisation module (or a test oracle) can be plugged in.
 Triangulator = Callable[[tuple[RememberedPost, ...], GoalColour, Odometry], RobotPose | None]
+
+
+def localization_triangulator(field: FieldConfig = DEFAULT_FIELD) -> Triangulator:
+    """E2's default: the remembered posts handed to the localisation module, which knows how to
+    carry a sighting to the present and resect a pose from it. The only place the two meet."""
+    # Imported when built, not at module load: the behavior's tables and diagrams need no numpy.
+    from robotstadium.localization.camera_geometry import camera_ground_offset_m
+    from robotstadium.localization.triangulation import LandmarkSighting, carry_sighting, triangulate
+
+    def run(posts: tuple[RememberedPost, ...], colour: GoalColour, odometry_now: Odometry) -> RobotPose | None:
+        sightings = []
+        for post in posts:
+            x_m, y_m = field.goal_posts(colour)[post.side]
+            viewpoint = camera_ground_offset_m(post.head_yaw_rad, post.head_pitch_rad)
+            seen = LandmarkSighting(x_m, y_m, post.bearing_rad, post.distance_m, viewpoint)
+            sightings.append(carry_sighting(seen, post.odometry, odometry_now))
+        result = triangulate(sightings, field=field)
+        return result.pose if result is not None else None
+
+    return run
