@@ -1,0 +1,33 @@
+"""The engine in the stadium: a kick request goes to the keyframed kick and the robot stays up."""
+
+from __future__ import annotations
+
+from dataclasses import replace
+
+from robotstadium.motion.bench_walk import make_simulation
+from robotstadium.motion.engine import MotionEngine
+from robotstadium.motion.kicks import kick_geometry
+from robotstadium.representations import MotionRequest
+from robotstadium.stadium.simulation import Placement
+
+
+def test_kick_through_the_engine_moves_the_ball_and_reports_done():
+    sim = make_simulation(5)
+    spot = kick_geometry("left", "forward")
+    frame = sim.reset(seed=5, placements=[Placement(-1.5, 0.0, 0.0)], ball_xy_m=(-1.5 + spot.ball_x_m, spot.ball_y_m))[0]
+    engine = MotionEngine()
+    engine.reset(frame)
+    seen = set()
+    status = None
+    for k in range(450):
+        request = MotionRequest() if k < 30 else MotionRequest(kind="kick", kick_foot="left", request_id=1)
+        command, status = engine.step(frame, request)
+        frame = sim.step([replace(command, cameras=())])[0]
+        seen.add(status.motion)
+        if k > 40 and status.done:
+            break
+    truth = sim.truth()
+    assert "kick_forward_left" in seen
+    assert status.done and status.motion == "stand" and status.fallen == "upright"
+    assert truth.robots[0].upright and not truth.robots[0].body_on_ground
+    assert truth.ball.x_m - (-1.5 + spot.ball_x_m) > 0.5  # forward
