@@ -31,3 +31,32 @@ def test_kick_through_the_engine_moves_the_ball_and_reports_done():
     assert status.done and status.motion == "stand" and status.fallen == "upright"
     assert truth.robots[0].upright and not truth.robots[0].body_on_ground
     assert truth.ball.x_m - (-1.5 + spot.ball_x_m) > 0.5  # forward
+
+
+def test_walk_with_velocities_then_stop_ends_standing_still():
+    import math
+
+    sim = make_simulation(8)
+    frame = sim.reset(seed=8, placements=[Placement(-1.5, 0.0, 0.0)], ball_xy_m=(2.0, 1.0))[0]
+    engine = MotionEngine()
+    engine.reset(frame)
+    status = None
+    for k in range(600):
+        if k < 30:
+            request = MotionRequest()
+        elif k < 280:
+            request = MotionRequest(kind="walk", vx_mps=0.2, vtheta_radps=0.2, request_id=1)
+        else:
+            request = MotionRequest(kind="stop", request_id=2)
+        command, status = engine.step(frame, request)
+        frame = sim.step([replace(command, cameras=())])[0]
+        if k > 280 and status.done:
+            break
+    truth = sim.truth().robots[0]
+    assert status.done and status.motion == "stand"
+    assert truth.upright and not truth.body_on_ground
+    assert truth.x_m + 1.5 > 0.2  # it walked
+    assert math.degrees(truth.theta_rad) > 15.0  # and turned left
+    # the odometry followed, without ground truth
+    assert math.hypot(status.odometry.x_m - (truth.x_m + 1.5), status.odometry.y_m - truth.y_m) < 0.05
+    assert abs(status.odometry.theta_rad - truth.theta_rad) < math.radians(3)
