@@ -174,7 +174,7 @@ class MotionEngine:
         elif self.motion == "walk":
             out = self.walker.step(frame, self.odometry.pose)
             q = out.joint_targets_rad
-            support = None if out.swing_side is None else ("right" if out.swing_side == "left" else "left")
+            support = out.support_side
             if out.done:
                 self._walk_request = None
                 self._begin_stand(frame)

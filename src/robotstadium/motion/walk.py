@@ -62,6 +62,7 @@ class WalkOutput:
     steps_taken: int
     done: bool
     clamped_joints: tuple[str, ...] = ()
+    support_side: str | None = None  # the foot carrying the weight (None: standing on both)
 
 
 def _foot_matrix(pose: Pose2D, lift_m: float) -> np.ndarray:
@@ -261,9 +262,10 @@ class WalkGenerator:
         self._torso_plan = Pose2D(float(torso[0, 3]), float(torso[1, 3]), yaw)
         q = self.balance.apply(sol.joint_angles_rad, adjust, swinging)
         self.q = q
+        support = tl.weight_side(self.t_s)
         self.t_s += cfg.dt_s
         self.tick += 1
         done = tl.terminal and not tl.steps and self.t_s >= tl.end_s + cfg.settle_s
         if done:
             self.active = False
-        return WalkOutput(q, swinging, self.steps_taken, done, sol.clamped_joints)
+        return WalkOutput(q, swinging, self.steps_taken, done, sol.clamped_joints, support)

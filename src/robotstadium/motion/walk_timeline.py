@@ -115,6 +115,19 @@ class Timeline:
                 return ts
         return None
 
+    def weight_side(self, t_s: float) -> str | None:
+        """The foot carrying the robot: the new support from the middle of the double support.
+
+        Odometry chains through this foot; the old one rolls onto its toes late in the double
+        support, so keeping it as the fixed point until lift-off under-counted the step.
+        """
+        ts = self.step_at(t_s)
+        if ts is None:
+            return None
+        if t_s < ts.step.start_s + 0.5 * ts.double_support_s:
+            return ts.step.swing_side
+        return ts.step.support_side
+
     def feet_at(self, t_s: float, left: Pose2D, right: Pose2D) -> tuple[Pose2D, Pose2D, float, float, str | None]:
         """(left, right, left lift, right lift, swinging side) at t_s; `left`/`right` are the
         feet when no step is running."""
