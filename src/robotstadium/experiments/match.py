@@ -94,7 +94,7 @@ def run_match(cfg: MatchConfig, on_tick: Callable[[float, list[int]], None] | No
         raise ValueError(f"players per team must be 1..{team_setup.MAX_PLAYERS_PER_TEAM}, got {cfg.players_per_team}")
     if not (math.isfinite(cfg.camera_fps) and 1.0 <= cfg.camera_fps <= 30.0):
         raise ValueError(f"camera rate must be 1..30 frames per second, got {cfg.camera_fps}")
-    wall0 = time.perf_counter()
+    wall0, cpu0 = time.perf_counter(), time.process_time()
     n = 2 * cfg.players_per_team
     sim = Simulation(StadiumConfig.for_robots(n, camera_fps=cfg.camera_fps))
     placements = start_placements(cfg.players_per_team)
@@ -150,6 +150,9 @@ def run_match(cfg: MatchConfig, on_tick: Callable[[float, list[int]], None] | No
             events_file.close()
         summary = _summary(referee, sim, wall0, n, completed, counters)
         summary["falls_by_state"] = dict(falls.by_state)
+        # the machine is shared: CPU time says what the match costs, wall time what it took
+        summary["cpu_time_s"] = round(time.process_time() - cpu0, 2)
+        summary["rtf_cpu"] = round(sim.time_s / summary["cpu_time_s"], 3) if summary["cpu_time_s"] > 0 else None
         if out:
             (out / "summary.json").write_text(json.dumps(summary, indent=2) + "\n")
             _write_score(out, referee, sim, wall0)

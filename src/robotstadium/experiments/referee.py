@@ -108,16 +108,16 @@ class Referee:
             self._watch_robots(sim, t, off_field=False)  # a robot that fell walking in is removed too
         elif self.state == GameState.PLAYING:
             self.played_s += sim.config.control_timestep_s
-            self._watch_ball(sim, t)
-            self._watch_robots(sim, t)
+            truth = sim.truth()  # once a tick: it walks MuJoCo's contact list
+            self._watch_ball(sim, t, truth)
+            self._watch_robots(sim, t, truth=truth)
             if self.played_s >= cfg.half_s and not self.finished:
                 self._end_half(sim, t)
         self._release_penalties(sim, t)
         self._read_returns(sim)
         self._send(sim, t)
 
-    def _watch_ball(self, sim, t: float) -> None:
-        truth = sim.truth()
+    def _watch_ball(self, sim, t: float, truth) -> None:
         b = truth.ball
         for r, robot in enumerate(truth.robots):
             if r not in self.penalties and math.hypot(robot.x_m - b.x_m, robot.y_m - b.y_m) < self.config.touch_distance_m:
@@ -149,10 +149,10 @@ class Referee:
         self._event(t, event.kind, for_team=for_team, x_m=round(event.x_m, 2), y_m=round(event.y_m, 2),
                     placed=[round(v, 2) for v in event.replace_xy_m])
 
-    def _watch_robots(self, sim, t: float, off_field: bool = True) -> None:
+    def _watch_robots(self, sim, t: float, off_field: bool = True, truth=None) -> None:
         cfg = self.config
         f = cfg.field
-        for r, robot in enumerate(sim.truth().robots):
+        for r, robot in enumerate((truth or sim.truth()).robots):
             if r in self.penalties:
                 continue
             if not robot.upright:
