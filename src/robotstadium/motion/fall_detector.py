@@ -1,9 +1,10 @@
 """Fall detection from the inertial sensors, and the protective posture while falling.
 
 The paper's robot tells a fall, and which side faces up, from its accelerometer. Here the
-inertial unit's roll and pitch give the torso's tilt (the direction of "up" in the torso frame),
-the gyro tells how fast the tilt grows, and the accelerometer -- low-pass filtered so that impacts
-do not flip the decision -- says which side lies on the ground once the robot is down:
+inertial unit's roll and pitch give the torso's tilt (the direction of "up" in the torso frame)
+and which side lies on the ground; the gyro tells how fast the tilt grows; the accelerometer,
+low-pass filtered because it rings after an impact, decides the side only for a robot lying on
+its flank:
 
 * upright -> falling: the tilt passes `falling_tilt_rad`, or passes `early_tilt_rad` while the
   torso rotates faster than `falling_rate_radps` (a shove is caught before the tilt is large);
@@ -40,6 +41,7 @@ class FallDetectorConfig:
     upright_tilt_rad: float = math.radians(25.0)
     upright_hold_s: float = 0.3
     accel_filter_s: float = 0.05  # time constant of the accelerometer low-pass
+    side_ambiguous: float = 0.3  # |up_x| below this (lying on a side): ask the accelerometer
 
 
 def up_vector(roll_rad: float, pitch_rad: float) -> np.ndarray:
@@ -78,12 +80,15 @@ class FallDetector:
         self._accel = self._accel + alpha * (np.asarray(frame.accelerometer_mps2, dtype=float) - self._accel)
 
     def _lying_side(self, frame: SensorFrame) -> FallState:
-        # The filtered accelerometer points "up" in the torso frame; its x sign says whether the
-        # chest (x < 0: chest down) or the back faces the ground. The inertial pitch breaks a tie.
-        ax = float(self._accel[0])
-        if abs(ax) < 1.0:
-            ax = -math.sin(frame.inertial_pitch_rad)
-        return "fallen_front" if ax < 0.0 else "fallen_back"
+        # "Up" seen from the torso: its x component says whether the chest (x < 0: chest down) or
+        # the back faces the ground. The inertial unit's estimate comes first -- the raw
+        # accelerometer rings for a tenth of a second after the impact and once said "front" for a
+        # robot landing on its back. The filtered accelerometer decides only when the robot lies
+        # on its side and the inertial x component is too small to trust.
+        ux = float(up_vector(frame.inertial_roll_rad, frame.inertial_pitch_rad)[0])
+        if abs(ux) < self.config.side_ambiguous:
+            ux = float(self._accel[0]) / 9.81
+        return "fallen_front" if ux < 0.0 else "fallen_back"
 
     def update(self, frame: SensorFrame) -> FallState:
         c = self.config
