@@ -210,3 +210,25 @@ def test_touch_line_spots_are_in_the_own_half_and_the_removal_spot_outside_the_f
             assert field.inside_carpet(removal[0], removal[1])
     with pytest.raises(ValueError):
         team_setup.start_spot(4, 1, True)
+
+
+def test_walking_to_a_spot_turns_first_then_walks_straight_then_turns_on_the_spot():
+    player = _player()
+    behind = player._go_to(RobotPose(0.0, 0.0, math.pi, 0.1, 0.1, True), (2.0, 0.0), 0.0)
+    assert behind.kind == "walk" and behind.vx_mps == 0.0 and behind.vy_mps == 0.0 and behind.vtheta_radps != 0.0
+    ahead = player._go_to(RobotPose(0.0, 0.0, 0.05, 0.1, 0.1, True), (2.0, 0.0), 0.0)
+    assert ahead.vx_mps > 0.1 and ahead.vtheta_radps == 0.0  # small errors are left to the walk
+    on_spot = player._go_to(RobotPose(2.0, 0.0, 1.0, 0.1, 0.1, True), (2.0, 0.0), 0.0)
+    assert on_spot.vx_mps == on_spot.vy_mps == 0.0 and on_spot.vtheta_radps < 0.0
+    there = player._go_to(RobotPose(2.05, 0.0, 0.1, 0.1, 0.1, True), (2.0, 0.0), 0.0)
+    assert there.kind == "stand"
+    assert player._go_to(RobotPose(2.2, 0.0, 0.1, 0.1, 0.1, True), (2.0, 0.0), 0.0).kind == "stand"  # no dithering
+    assert player._go_to(RobotPose(0.0, 0.0, 0.0), (2.0, 0.0), 0.0).kind == "stand"  # lost: look around
+
+
+def test_a_robot_lifted_upright_from_its_fall_posture_gets_its_motion_back():
+    player = _player()
+    player.status = MotionStatus(motion="fallen", done=False, fallen="upright")
+    inputs = BehaviorInputs(0.0, None, player.pose, player.ball, player.status)
+    player.decide(_frame(0.0), inputs)
+    assert player.motion.motion == "stand"
