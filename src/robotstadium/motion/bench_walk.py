@@ -98,10 +98,19 @@ def walk_trial(seed: int, config: WalkTrialConfig = WalkTrialConfig(), engine_co
 
 
 def turn_trial(seed: int, angle_rad: float, config: WalkTrialConfig = WalkTrialConfig(),
-               engine_config: EngineConfig = EngineConfig()) -> WalkTrial:
+               engine_config: EngineConfig = EngineConfig(), video=None) -> WalkTrial:
     sim = make_simulation(seed, config.perturbed)
     request = MotionRequest(kind="turn", dtheta_rad=angle_rad, request_id=1)
-    return run_request(sim, seed, request, config, engine_config)
+    return run_request(sim, seed, request, config, engine_config, video)
+
+
+def _video(out_dir: Path | None, name: str):
+    if out_dir is None:
+        return None
+    from robotstadium.motion.bench_video import Video
+
+    out_dir.mkdir(parents=True, exist_ok=True)
+    return Video(out_dir / name, azimuth_deg=120.0)
 
 
 def bench_walk(trials: int = 20, seed: int = 0, out_dir: Path | None = None, log=print,
@@ -109,12 +118,7 @@ def bench_walk(trials: int = 20, seed: int = 0, out_dir: Path | None = None, log
     """The walk keys of motion-bench: straight walks, then turns of 90, 180 and -45 deg."""
     walks = []
     for i in range(trials):
-        video = None
-        if out_dir is not None and i == 0:
-            from robotstadium.motion.bench_video import Video
-
-            out_dir.mkdir(parents=True, exist_ok=True)
-            video = Video(out_dir / "walk.mp4", azimuth_deg=120.0)
+        video = _video(out_dir, "walk.mp4") if i == 0 else None
         trial = walk_trial(seed * 1000 + i, config, engine_config, video)
         if video is not None:
             video.close()
@@ -125,7 +129,10 @@ def bench_walk(trials: int = 20, seed: int = 0, out_dir: Path | None = None, log
         walks.append(trial)
     turns = []
     for k, angle_deg in enumerate((90.0, 180.0, -45.0)):
-        trial = turn_trial(seed * 1000 + 500 + k, math.radians(angle_deg), config, engine_config)
+        video = _video(out_dir, "turn_90.mp4") if k == 0 else None
+        trial = turn_trial(seed * 1000 + 500 + k, math.radians(angle_deg), config, engine_config, video)
+        if video is not None:
+            video.close()
         log(f"turn {angle_deg:+.0f} deg: error {math.degrees(trial.heading_error_rad):+.1f} deg in "
             f"{trial.duration_s:.1f} s, drift {math.hypot(trial.distance_m, trial.lateral_m):.3f} m{' FELL' if trial.fell else ''}")
         turns.append(trial)
