@@ -20,7 +20,11 @@ class WalkControlConfig:
     max_vy_mps: float = 0.07
     max_vtheta_radps: float = 0.6
     position_gain_per_s: float = 1.2  # velocity per metre of error, near the target
-    turn_gain_per_s: float = 1.5  # rad/s per rad of heading error
+    cruise_side_gain_per_s: float = 0.4
+    #: rad/s per rad of heading error. Low: the walk holds its own heading goal, so a turn rate
+    #: accumulates there, and with the step's latency a higher gain made the heading swing +-15 deg
+    turn_gain_per_s: float = 0.6
+    heading_deadband_rad: float = math.radians(4.0)  # cruising: no turn for smaller errors
     face_target_beyond_m: float = 0.5  # farther than this: face the target and walk forwards
     walk_heading_gate_rad: float = math.radians(35.0)  # forward speed fades to 0 at this error
     slow_down_within_m: float = 0.4  # forward speed ramps down inside this distance
@@ -42,11 +46,13 @@ def walk_velocities(target: Point, final_heading_rad: float | None, config: Walk
     turn_max = config.max_vtheta_radps
     if distance > config.face_target_beyond_m or final_heading_rad is None:
         # Cruise: heading error is the bearing of the target; forward speed only when facing it.
-        vtheta = _clip(config.turn_gain_per_s * bearing, -turn_max, turn_max)
+        error = 0.0 if abs(bearing) < config.heading_deadband_rad else bearing
+        vtheta = _clip(config.turn_gain_per_s * error, -turn_max, turn_max)
         facing = max(0.0, 1.0 - abs(bearing) / config.walk_heading_gate_rad)
         ramp = min(1.0, distance / config.slow_down_within_m)
         vx = config.max_vx_mps * facing * ramp * (1.0 - config.turn_slowdown * abs(vtheta) / turn_max)
-        vy = _clip(config.position_gain_per_s * ty, -config.max_vy_mps, config.max_vy_mps) * facing
+        # Little side-stepping on the way: the sway of each step moves the target sideways too.
+        vy = _clip(config.cruise_side_gain_per_s * ty, -config.max_vy_mps, config.max_vy_mps) * facing
         return vx, vy, vtheta
     # Fine positioning: every axis at once, proportional and clipped; a large turn first.
     vtheta = _clip(config.turn_gain_per_s * wrap_rad(final_heading_rad), -turn_max, turn_max)
