@@ -115,3 +115,34 @@ def test_turn_in_place_reaches_the_angle_kinematically():
     assert outputs[-1].done
     assert odometry.pose.theta_rad == pytest.approx(target, abs=math.radians(1.5))
     assert math.hypot(odometry.pose.x_m, odometry.pose.y_m) < 0.03
+
+
+def test_a_request_during_the_closing_steps_keeps_the_walk_going():
+    config = WalkConfig()
+    walker = WalkGenerator(config)
+    odometry = OdometryEstimator(OdometryConfig(use_gyro_heading=False))
+    frame = _frame(0.0, STAND_POSE_RAD)
+    odometry.reset(frame)
+    walker.start(frame.joint_angles_rad, odometry.pose)
+    walker.set_velocity(0.1, 0.0, 0.0)
+    done_at = None
+    for k in range(1000):
+        if k == 200:
+            walker.stop()
+        if k == 260:  # the stop is still being carried out
+            assert walker.timeline.terminal
+            walker.set_velocity(0.1, 0.0, 0.0)
+        out = walker.step(frame, odometry.pose)
+        frame = _frame((k + 1) * config.dt_s, out.joint_targets_rad)
+        odometry.update(frame, out.support_side)
+        if out.done:
+            done_at = k
+            break
+    assert done_at is None  # it walked on instead of standing still
+    assert odometry.pose.x_m > 0.6
+
+
+def test_a_walk_to_below_the_tolerance_finishes_without_stepping():
+    walker, odometry, outputs = _kinematic_walk(lambda w, o: w.set_target(fs.Pose2D(0.004, 0.0, 0.0)), 5.0)
+    assert outputs[-1].done
+    assert outputs[-1].steps_taken == 0

@@ -118,21 +118,25 @@ class WalkGenerator:
         self._next_swing = "left"
         self._last_sx = 0.0
         self._prev_zmp = com_xy
+        self._serial = 0  # counts requests: a plan made before the latest one is out of date
         self.timeline = self._plan(cfg.start_hold_s, first=True)
 
     def set_velocity(self, vx_mps: float, vy_mps: float, vtheta_radps: float) -> None:
         self.mode, self.stop_requested = "velocity", False
         self.velocity = StepSize(vx_mps, vy_mps, vtheta_radps)
+        self._serial += 1
         self._replan_current()
 
     def set_target(self, target_in_odometry: Pose2D) -> None:
         """Walk to a pose of the odometry frame (the engine turns relative targets into these)."""
         self.mode, self.stop_requested = "target", False
         self.target_odo = target_in_odometry
+        self._serial += 1
         self._replan_current()
 
     def stop(self) -> None:
         self.stop_requested = True
+        self._serial += 1
         self._replan_current()
 
     def _replan_current(self) -> None:
@@ -198,6 +202,7 @@ class WalkGenerator:
             if terminal:
                 break
         final = 0.5 * (feet["left"].xy + feet["right"].xy)
+        self._planned_serial = self._serial
         return Timeline(start_s, tuple(steps), self._prev_zmp, terminal, final, cfg.timeline)
 
     def _goal_reached(self, swing: str, support: Pose2D, walk_target: Pose2D | None) -> bool:
@@ -237,11 +242,13 @@ class WalkGenerator:
             # Re-anchor the odometry link on the planned torso, then plan from the new support.
             self.world_from_walk = odometry.compose(self._torso_plan.inverse())
             self._next_swing = done_step.support_side
-            if not (tl.terminal and len(tl.steps) == 1):
+            if not (tl.terminal and len(tl.steps) == 1) or self._serial != self._planned_serial:
                 self.timeline = self._plan(self.t_s)
             else:
                 self.timeline = replace(tl, steps=(), start_s=self.t_s, initial_zmp_m=self._prev_zmp)
-        elif not tl.steps and not tl.terminal:
+        elif not tl.steps and (not tl.terminal or self._serial != self._planned_serial):
+            # A request during the closing shift: walk on from where the ZMP is now.
+            self._prev_zmp = self._reference(tl, 1)[0]
             self.timeline = self._plan(self.t_s)
         tl = self.timeline
         n = cfg.preview.preview_ticks + 1
