@@ -25,17 +25,22 @@ def _skew(axis) -> np.ndarray:
     return np.array([[0, -a[2], a[1]], [a[2], 0, -a[0]], [-a[1], a[0], 0]])
 
 
-def _chain(prefix: str) -> list[tuple[int, np.ndarray, np.ndarray, np.ndarray, float, np.ndarray]]:
-    """Per joint: (index into q, K, K^2, offset, link mass, link CoM)."""
-    out = []
+def _chain(prefix: str) -> dict[str, np.ndarray]:
+    """One leg's constants stacked per joint: q indices, K, K^2, offsets, masses, link CoMs."""
+    idx, ks, k2s, offsets, masses, coms = [], [], [], [], [], []
     for joint, link in zip(_LEG_JOINTS, _LEG_LINKS):
         name = prefix + joint
         spec = nao.R_HIP_YAW_PITCH if name == "RHipYawPitch" else nao.JOINTS[name]
-        index = nao.JOINT_INDEX["LHipYawPitch" if joint == "HipYawPitch" else name]
+        idx.append(nao.JOINT_INDEX["LHipYawPitch" if joint == "HipYawPitch" else name])
         k = _skew(spec.axis)
+        ks.append(k)
+        k2s.append(k @ k)
+        offsets.append(nao.JOINT_OFFSETS_M[name])
         mass, com = nao.LINK_MASSES[prefix + link]
-        out.append((index, k, k @ k, np.array(nao.JOINT_OFFSETS_M[name], float), mass, np.array(com, float)))
-    return out
+        masses.append(mass)
+        coms.append(com)
+    return {"idx": np.array(idx), "k": np.array(ks), "k2": np.array(k2s), "offset": np.array(offsets, float),
+            "mass": np.array(masses), "com": np.array(coms, float)}
 
 
 _CHAINS = {"left": _chain("L"), "right": _chain("R")}
@@ -45,20 +50,24 @@ _SOLE_DOWN = np.array([0.0, 0.0, -nao.FOOT_HEIGHT_M])
 
 def _leg(q: np.ndarray, side: str) -> tuple[np.ndarray, np.ndarray, float]:
     """(sole transform, mass moment sum(m * c), mass) of one leg in the torso frame."""
+    c = _CHAINS[side]
+    a = np.asarray(q)[c["idx"]]
+    # All six joint rotations at once (Rodrigues), then the chain: 3x3 products only.
+    local = _EYE + np.sin(a)[:, None, None] * c["k"] + (1.0 - np.cos(a))[:, None, None] * c["k2"]
     rot = _EYE
     pos = np.zeros(3)
-    moment = np.zeros(3)
-    mass_sum = 0.0
-    for index, k, k2, offset, mass, com in _CHAINS[side]:
-        a = q[index]
-        pos = pos + rot @ offset
-        rot = rot @ (_EYE + math.sin(a) * k + (1.0 - math.cos(a)) * k2)
-        moment += mass * (pos + rot @ com)
-        mass_sum += mass
+    rots = np.empty((6, 3, 3))
+    positions = np.empty((6, 3))
+    for i in range(6):
+        pos = pos + rot @ c["offset"][i]
+        rot = rot @ local[i]
+        rots[i], positions[i] = rot, pos
+    link_coms = positions + np.einsum("ijk,ik->ij", rots, c["com"])
+    moment = c["mass"] @ link_coms
     sole = np.eye(4)
     sole[:3, :3] = rot
     sole[:3, 3] = pos + rot @ _SOLE_DOWN
-    return sole, moment, mass_sum
+    return sole, moment, float(c["mass"].sum())
 
 
 class LegKinematics:
@@ -82,6 +91,9 @@ class LegKinematics:
 
     def soles(self, q: np.ndarray) -> dict[str, np.ndarray]:
         return {side: _leg(q, side)[0] for side in ("left", "right")}
+
+    def sole(self, q: np.ndarray, side: str) -> np.ndarray:
+        return _leg(q, side)[0]
 
     def soles_and_com(self, q: np.ndarray) -> tuple[dict[str, np.ndarray], np.ndarray]:
         left, m_left, _ = _leg(q, "left")

@@ -16,7 +16,6 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from robotstadium import kinematics
 from robotstadium.motion.leg_fk import LegKinematics
 from robotstadium.motion.footsteps import Pose2D, wrap_angle
 from robotstadium.representations import Odometry, SensorFrame
@@ -30,9 +29,10 @@ class OdometryConfig:
 
 def _level(frame: SensorFrame) -> np.ndarray:
     """Rotation taking torso-frame vectors into a gravity-aligned frame with the torso's yaw."""
-    rx = kinematics.rotation_about((1, 0, 0), frame.inertial_roll_rad)
-    ry = kinematics.rotation_about((0, 1, 0), frame.inertial_pitch_rad)
-    return ry @ rx
+    cr, sr = math.cos(frame.inertial_roll_rad), math.sin(frame.inertial_roll_rad)
+    cp, sp = math.cos(frame.inertial_pitch_rad), math.sin(frame.inertial_pitch_rad)
+    # Ry(pitch) @ Rx(roll), written out: this runs every tick
+    return np.array([[cp, sp * sr, sp * cr], [0.0, cr, -sr], [-sp, cp * sr, cp * cr]])
 
 
 class OdometryEstimator:
@@ -52,7 +52,7 @@ class OdometryEstimator:
 
     def _sole_from_torso(self, frame: SensorFrame, side: str) -> Pose2D:
         """The sole's ground pose seen from the torso's ground projection (torso-yaw frame)."""
-        sole = self.kin.soles(frame.joint_angles_rad)[side]
+        sole = self.kin.sole(frame.joint_angles_rad, side)
         level = _level(frame)
         p = level @ sole[:3, 3]
         x_axis = level @ sole[:3, 0]

@@ -7,7 +7,7 @@ robot's own odometry (gyro heading), never with ground truth: that closes the lo
 that an open-loop walk accumulates (SPEC 4a: 37-98 deg over 2 m).
 
 Each tick the whole-body centre of mass of the nominal model is put where the preview controller
-wants it by moving the torso (two fixed-point iterations, warm-started from the previous tick).
+wants it by moving the torso (fixed-point iterations, warm-started from the previous tick).
 The torso's yaw is the mean of the feet's yaws, which is what the shared HipYawPitch can give.
 """
 
@@ -44,6 +44,9 @@ class WalkConfig:
     steer_distance_m: float = 0.4  # beyond this a walk_to walks facing its target
     arrive_tolerance_m: float = 0.01
     arrive_tolerance_rad: float = math.radians(1.0)
+    # Torso placements per tick that put the model's CoM on the preview's (warm-started from the
+    # last tick). One is cheaper but slipped more: seed 0 walked 2.13 m for 2.0, odometry off 0.15.
+    com_iterations: int = 2
     planned_steps: int = 6  # covers the 1.6 s preview at 0.4 s per step
     limits: StepLimits = field(default_factory=StepLimits)
     timeline: TimelineConfig = field(default_factory=TimelineConfig)
@@ -65,8 +68,18 @@ class WalkOutput:
     support_side: str | None = None  # the foot carrying the weight (None: standing on both)
 
 
+def _rz(yaw_rad: float) -> np.ndarray:
+    c, s = math.cos(yaw_rad), math.sin(yaw_rad)
+    return np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
+
+
+def _ry(pitch_rad: float) -> np.ndarray:
+    c, s = math.cos(pitch_rad), math.sin(pitch_rad)
+    return np.array([[c, 0.0, s], [0.0, 1.0, 0.0], [-s, 0.0, c]])
+
+
 def _foot_matrix(pose: Pose2D, lift_m: float) -> np.ndarray:
-    return kinematics.transform(kinematics.rotation_about((0, 0, 1), pose.theta_rad), (pose.x_m, pose.y_m, lift_m))
+    return kinematics.transform(_rz(pose.theta_rad), (pose.x_m, pose.y_m, lift_m))
 
 
 def _ground_pose(matrix: np.ndarray) -> Pose2D:
@@ -258,9 +271,9 @@ class WalkGenerator:
         height = self.start_height_m + (cfg.torso_height_m - self.start_height_m) * ramp
         yaw = left.theta_rad + 0.5 * fs.wrap_angle(right.theta_rad - left.theta_rad)
         adjust = self.balance.update(frame, swinging)
-        rot = kinematics.rotation_about((0, 0, 1), yaw) @ kinematics.rotation_about((0, 1, 0), cfg.torso_pitch_rad)
+        rot = _rz(yaw) @ _ry(cfg.torso_pitch_rad)
         foot_l, foot_r = _foot_matrix(left, lift_l), _foot_matrix(right, lift_r)
-        for _ in range(2):
+        for _ in range(cfg.com_iterations):
             com_w = rot @ self.com_offset
             torso = kinematics.transform(rot, (com_xy[0] - com_w[0], com_xy[1] - com_w[1], height))
             inv = np.linalg.inv(torso)
