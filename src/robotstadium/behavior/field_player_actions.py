@@ -66,7 +66,7 @@ def enter(state: str, event: str | None, s: Situation, m: BehaviorMemory, c: Fie
     elif state == "E6":
         m.kick_style, m.kick_side_sign = kick_plan.choose_style(s, c, field)
         m.kick_foot = kick_plan.choose_foot(m.kick_style, m.kick_side_sign, s.ball_rel)
-        m.heading_correction_rad, m.positioned_since_s, m.settled = 0.0, None, False
+        m.heading_correction_rad, m.positioned_since_s, m.settled, m.fine_request_id = 0.0, None, False, -1
         m.start_phase("look_post" if s.pose is not None else "approach", s.time_s)
     elif state == "E7":
         m.kick_foot = kick_plan.choose_foot(m.kick_style, m.kick_side_sign, s.ball_rel)

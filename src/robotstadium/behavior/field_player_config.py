@@ -61,7 +61,8 @@ class FieldPlayerConfig:
     positioned_hold_s: float = 0.2  # inside the tolerances this long: T10
     side_kick_enabled: bool = True
     side_kick_window_rad: float = 20.0 * DEG  # goal direction within 90 +- this: side kick
-    fine_position_within_m: float = 0.3  # nearer the stance: walk_to steps from the ball percept
+    fine_position_within_m: float = 0.2  # nearer the stance: walk_to steps from the ball percept
+    fine_exit_factor: float = 2.0  # ... until the ball is this many times farther off the spot
     fine_step_timeout_s: float = 8.0  # a walk_to step not done by then: stand and judge again
     fine_replan_m: float = 0.08  # the ball this far from where the step plan expects it (beyond the sway): replan
     post_look_s: float = 0.8  # E6: look for the first post this long before stepping

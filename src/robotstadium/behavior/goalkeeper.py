@@ -96,6 +96,7 @@ def enter(state: str, event: str | None, s: Situation, m: BehaviorMemory, c: Goa
         m.sweep_target, m.pass_started_s = c.common.sweep_positions_per_pass, s.time_s
     elif state == "G4":
         m.kick_style, m.kick_side_sign, m.positioned_since_s, m.settled = "forward", 0.0, None, False
+        m.fine_request_id = -1
         m.kick_foot = kick_plan.choose_foot("forward", 0.0, s.ball_rel)
 
 

@@ -91,8 +91,12 @@ def step_to_kick(s, m, c, field) -> MotionRequest:
         return MotionRequest("stand", head=look, request_id=m.request_id)
     want = kick_plan.ball_target(m, c)
     stance = kick_plan.stance(s, m, c, field)
-    if stance is None or math.hypot(s.ball_rel[0] - want[0], s.ball_rel[1] - want[1]) < c.fine_position_within_m:
-        return _fine_step(s, m, c, field, look)  # close: the ball percept itself is the reference
+    # Close: the ball percept itself is the reference. Once stepping, stay so until well outside
+    # (hysteresis): flapping between the two modes sent a new request every few ticks.
+    stepping = m.settled or m.fine_request_id != -1
+    within = c.fine_position_within_m * (c.fine_exit_factor if stepping else 1.0)
+    if stance is None or math.hypot(s.ball_rel[0] - want[0], s.ball_rel[1] - want[1]) < within:
+        return _fine_step(s, m, c, field, look)
     m.settled, m.fine_request_id = False, -1
     m.fine_plan_ball = None
     direction = kick_direction_rad(s.ball_field, field, s.attack_colour)
