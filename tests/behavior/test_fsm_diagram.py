@@ -56,3 +56,11 @@ def test_cli_bad_input_exits_2(args):
     result = CliRunner().invoke(_app(), ["fsm", *args])
     assert result.exit_code == 2
     assert "error:" in result.stderr
+
+
+def test_cli_unwritable_out_exits_2(tmp_path):
+    blocker = tmp_path / "a_file"
+    blocker.write_text("not a folder")
+    result = CliRunner().invoke(_app(), ["fsm", "--out", str(blocker / "fsm.mmd")])
+    assert result.exit_code == 2
+    assert result.stderr.startswith("error: cannot write")
