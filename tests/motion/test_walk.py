@@ -146,3 +146,11 @@ def test_a_walk_to_below_the_tolerance_finishes_without_stepping():
     walker, odometry, outputs = _kinematic_walk(lambda w, o: w.set_target(fs.Pose2D(0.004, 0.0, 0.0)), 5.0)
     assert outputs[-1].done
     assert outputs[-1].steps_taken == 0
+
+
+def test_a_target_behind_is_turned_to_first_and_reached():
+    walker, odometry, outputs = _kinematic_walk(lambda w, o: w.set_target(fs.Pose2D(-0.8, 0.3, 0.0)), 40.0, gyro=False)
+    assert outputs[-1].done
+    assert odometry.pose.x_m == pytest.approx(-0.8, abs=0.03)
+    assert odometry.pose.y_m == pytest.approx(0.3, abs=0.03)
+    assert abs(odometry.pose.theta_rad) < math.radians(2)

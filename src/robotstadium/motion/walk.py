@@ -170,10 +170,14 @@ class WalkGenerator:
             if abs(rem.x_m) < cfg.arrive_tolerance_m and abs(rem.y_m) < cfg.arrive_tolerance_m:
                 rem = Pose2D(0.0, 0.0, rem.theta_rad)
             distance = math.hypot(rem.x_m, rem.y_m)
-            if distance > cfg.steer_distance_m and rem.x_m > 0:
+            if distance > cfg.steer_distance_m:
                 # Far away: face the target and walk at it; drift becomes a small turn, not a
-                # side step that would eat the step budget. The final heading comes when near.
-                return StepSize(distance, 0.0, math.atan2(rem.y_m, rem.x_m) * cfg.heading_gain)
+                # side step that would eat the step budget. A target well off the bow is turned
+                # to first (cos^2 takes the forward step to 0 at 90 deg), as the paper's robot did.
+                # The final heading comes when near.
+                bearing = math.atan2(rem.y_m, rem.x_m)
+                forward = min(distance, cfg.limits.forward_m) * max(0.0, math.cos(bearing)) ** 2
+                return StepSize(forward, 0.0, bearing * cfg.heading_gain)
             theta = fs.wrap_angle(rem.theta_rad)
             if abs(theta) < cfg.arrive_tolerance_rad:
                 theta = 0.0
