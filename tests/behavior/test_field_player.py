@@ -175,3 +175,13 @@ def test_no_walking_right_after_a_kick_and_speeds_ramp_up():
             assert abs(b.vx_mps - a.vx_mps) <= accel * (t1 - t0) + 1e-9
     firsts = [q for (_, p), (_, q) in zip(walks, walks[1:]) if p.request_id != q.request_id]
     assert all(abs(q.vx_mps) <= accel * 0.011 for q in firsts)  # a new walk starts from a standstill
+
+
+def test_a_new_kind_of_motion_always_comes_with_a_new_request_id():
+    world = ToyWorld(RobotPose(1.5, 1.0, math.pi), (0.0, -1.0))
+    behavior = FieldPlayerBehavior()
+    trace = run(world, behavior, lambda w, b: w.goal is not None, max_time_s=90.0)
+    kinds: dict[int, set[str]] = {}
+    for _, _, request in trace:
+        kinds.setdefault(request.request_id, set()).add(request.kind)
+    assert len(kinds) > 10 and all(len(k) == 1 for k in kinds.values())

@@ -54,6 +54,8 @@ class BehaviorMemory:
     walk_command: tuple[float, float, float] | None = None  # the last velocity walk sent ...
     walk_command_s: float = 0.0  # ... when, ...
     walk_request_id: int = -1  # ... and under which request id
+    sent_request_id: int = -1  # the id and kind of the last request sent to the motion
+    sent_kind: str = ""
     plan_ball: Point | None = None  # the ball position the current approach is built on
     replans: int = 0
 

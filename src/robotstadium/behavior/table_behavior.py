@@ -8,6 +8,8 @@ MotionRequest. Roles supply the table, the guards, the entry bookkeeping and the
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 from robotstadium.behavior.fsm import Automaton, AutomatonTable, CauseValue, TransitionRecord
 from robotstadium.behavior.inputs import BehaviorInputs
 from robotstadium.behavior.situation import BehaviorMemory, Situation, observe
@@ -81,4 +83,14 @@ class TableBehavior:
             if event in self.act_first:
                 break
         self.last_situation = s
-        return self.act(s, inputs), tuple(fired)
+        return self._distinct(self.act(s, inputs)), tuple(fired)
+
+    def _distinct(self, request: MotionRequest) -> MotionRequest:
+        """A different kind of motion under the id just used is a new request: the motion would
+        take the same id for "go on with what you do" and ignore, say, a stand after a walk."""
+        m = self.memory
+        if request.request_id == m.sent_request_id and request.kind != m.sent_kind:
+            m.new_request()
+            request = replace(request, request_id=m.request_id)
+        m.sent_request_id, m.sent_kind = request.request_id, request.kind
+        return request
