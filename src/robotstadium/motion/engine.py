@@ -68,21 +68,21 @@ class MotionEngine:
         self._pending: MotionRequest | None = None  # a kick waiting for the walk to stop
         self._kick: KeyframePlayer | None = None
         self._walk_request: MotionRequest | None = None
+        self._last_q: np.ndarray | None = None
         self._begin_stand(frame)
 
     # --- motions ----------------------------------------------------------------------------------
     def _begin_stand(self, frame: SensorFrame) -> None:
         self.motion = "stand"
-        self._stand_from = np.array(frame.joint_angles_rad, dtype=float)
+        # From the last command, not the measured angles: those sag under load, and starting
+        # from them would make the servos jump by the sag at once.
+        start = self._last_q if self._last_q is not None else frame.joint_angles_rad
+        self._stand_from = np.array(start, dtype=float)
         self._stand_start_s = frame.time_s
 
     def _stand_targets(self, frame: SensorFrame) -> np.ndarray:
         s = min_jerk((frame.time_s - self._stand_start_s) / self.config.stand_transition_s)
         return self._stand_from + (STAND_POSE_RAD - self._stand_from) * s
-
-    @property
-    def standing_still(self) -> bool:
-        return self.motion == "stand" and self._stand_settled
 
     def _start_walk(self, frame: SensorFrame, request: MotionRequest) -> None:
         if not self.walker.active:
@@ -203,6 +203,7 @@ class MotionEngine:
         yaw, pitch, sweep = self.head.step(frame, request.head, frame.time_s)
         if head_free:
             q = self.head.apply(q, yaw, pitch)
+        self._last_q = q
         odo = self.odometry.update(frame, support)
         status = MotionStatus(
             motion=self.motion, done=self.done, fallen=fallen, odometry=odo, request_id=request.request_id,

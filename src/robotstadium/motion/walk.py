@@ -275,7 +275,7 @@ class WalkGenerator:
         height = self.start_height_m + (cfg.torso_height_m - self.start_height_m) * ramp
         yaw = left.theta_rad + 0.5 * fs.wrap_angle(right.theta_rad - left.theta_rad)
         adjust = self.balance.update(frame, swinging)
-        rot = _rz(yaw) @ _ry(cfg.torso_pitch_rad)
+        rot = _rz(yaw) @ _ry(cfg.torso_pitch_rad * ramp)  # lean in as the torso lowers, no jolt
         foot_l, foot_r = _foot_matrix(left, lift_l), _foot_matrix(right, lift_r)
         for _ in range(cfg.com_iterations):
             com_w = rot @ self.com_offset
