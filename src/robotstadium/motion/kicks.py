@@ -30,13 +30,13 @@ class KickGeometry:
     ball_x_m: float
     ball_y_m: float
     direction_rad: float  # the ball's direction of travel in the robot frame
-    tolerance_m: float  # how far from the spot the ball may be and the kick still works
+    tolerance_m: float  # how far from the spot the ball may be (x or y) and the kick still works: measured
 
 
 #: right-foot kicks; the left ones mirror y and the direction
 RIGHT_KICK_GEOMETRY: dict[KickStyle, KickGeometry] = {
     "forward": KickGeometry(ball_x_m=0.15, ball_y_m=-0.04, direction_rad=0.0, tolerance_m=0.02),
-    "side": KickGeometry(ball_x_m=0.16, ball_y_m=0.03, direction_rad=1.5708, tolerance_m=0.015),
+    "side": KickGeometry(ball_x_m=0.16, ball_y_m=0.03, direction_rad=1.5708, tolerance_m=0.02),
 }
 
 
