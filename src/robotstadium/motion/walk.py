@@ -35,11 +35,11 @@ class WalkConfig:
     dt_s: float = 0.01
     step_duration_s: float = 0.36  # 0.40 walked 0.16 m/s over 2 m, 0.36 walks 0.175 (0/12 falls)
     double_support_ratio: float = 0.30  # SPEC 4a: 30 % walked, 15 % fell
-    start_hold_s: float = 0.20  # the ZMP waits between the feet while the torso lowers
+    start_hold_s: float = 0.10  # the ZMP waits between the feet while the torso lowers
     start_shift_s: float = 0.35  # the first double support: the CoM moves onto the first support
     torso_height_m: float = 0.305  # below the stand's 0.326 m so that long steps stay reachable
     torso_pitch_rad: float = math.radians(3.0)
-    settle_s: float = 0.40  # after the terminal shift, before the walk reports done
+    settle_s: float = 0.20  # after the terminal shift, before the walk reports done
     heading_gain: float = 1.0  # step yaw per rad of heading error (the torso turns half of it)
     steer_distance_m: float = 0.4  # beyond this a walk_to walks facing its target
     arrive_tolerance_m: float = 0.01
