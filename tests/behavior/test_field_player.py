@@ -185,3 +185,14 @@ def test_a_new_kind_of_motion_always_comes_with_a_new_request_id():
     for _, _, request in trace:
         kinds.setdefault(request.request_id, set()).add(request.kind)
     assert len(kinds) > 10 and all(len(k) == 1 for k in kinds.values())
+
+
+def test_a_ball_estimate_made_with_a_lost_pose_does_not_mislead_it():
+    # The world model has lost its pose and its ball filter, fed with that pose, is 1 m off:
+    # the behavior puts the ball in the field through its own (triangulated) pose instead.
+    lost = ToyConfig(pose_valid=False, ball_estimate_bias_m=(0.0, -1.0))
+    world = ToyWorld(RobotPose(0.58, -0.96, -0.36), (1.62, 0.91), lost)
+    behavior = FieldPlayerBehavior()
+    run(world, behavior, lambda w, b: w.goal is not None, max_time_s=90.0)
+    assert world.goal == "yellow"
+    _assert_kicks_toward_goal(world)

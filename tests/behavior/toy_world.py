@@ -46,6 +46,8 @@ class ToyConfig:
     pose_noise_m: float = 0.0
     pose_noise_rad: float = 0.0
     seed: int = 0
+    #: a ball filter fed with a wrong pose: its field position is off by this much
+    ball_estimate_bias_m: tuple[float, float] = (0.0, 0.0)
 
 
 @dataclass
@@ -148,7 +150,9 @@ class ToyWorld:
                          self.robot.theta_rad + g(0.0, c.pose_noise_rad), 0.05, 0.03, True) \
             if c.pose_valid else RobotPose(0.0, 0.0, 0.0)
         seen = self.ball_last_seen_s > -math.inf
-        estimate = BallEstimate(self.ball[0], self.ball[1], *self.ball_velocity, 0.05, self.ball_last_seen_s, seen)
+        bias_x, bias_y = c.ball_estimate_bias_m
+        estimate = BallEstimate(self.ball[0] + bias_x, self.ball[1] + bias_y, *self.ball_velocity, 0.05,
+                                self.ball_last_seen_s, seen)
         return BehaviorInputs(self.time_s, frame, pose, estimate, self.status(), self.attack_colour)
 
     # --- the world moves -----------------------------------------------------------------------

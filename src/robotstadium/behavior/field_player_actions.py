@@ -129,7 +129,11 @@ def act_e5(s, m, c, field) -> MotionRequest:
         m.plan_ball = s.ball_field
         target = _approach_target(robot, m.plan_ball, c, field, s.attack_colour)
     direction = kick_direction_rad(m.plan_ball, field, s.attack_colour)
-    vx, vy, vth = walk_velocities(field_to_robot(s.pose, *target), wrap_rad(direction - s.pose.theta_rad), c.walk)
+    target_rel, heading = field_to_robot(s.pose, *target), wrap_rad(direction - s.pose.theta_rad)
+    if math.hypot(*target_rel) < c.replan_arrived_m and math.hypot(*s.ball_rel) > c.ball_at_feet_m + c.inconsistent_m:
+        # At the plan's end with the ball still far: pose and ball disagree; trust the ball.
+        target_rel, heading = s.ball_rel, None
+    vx, vy, vth = walk_velocities(target_rel, heading, c.walk)
     return walk(s, m, vx, vy, vth, look, c.walk)
 
 

@@ -44,6 +44,7 @@ class FieldPlayerConfig:
     ball_carry_s: float = 1.0  # a sighting this recent, carried by odometry, is the ball's position
     replan_distance_m: float = 0.15  # the ball moved this far from the plan: replan
     replan_arrived_m: float = 0.05  # the plan's end reached without T9: replan from the ball now
+    inconsistent_m: float = 0.15  # ... and still this much beyond T9's distance: walk at the ball
     bottom_camera_below_m: float = 0.7  # track the ball with the bottom camera nearer than this
     camera_switch_timeout_s: float = 1.0  # asked for the bottom camera this long in vain: top only
     #: near the feet the ball is hardest to see (below the top camera's view): lost only later

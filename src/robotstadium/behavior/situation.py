@@ -164,7 +164,10 @@ def observe(inputs: BehaviorInputs, memory: BehaviorMemory, state: str, entered_
         ball_rel = carry_point(memory.ball_seen_rel, memory.ball_seen_odometry, odometry)
     else:
         ball_rel = None
-    if estimate.valid:
+    # The filter's field position is only as good as the world model's pose it was made with;
+    # without that pose, the ball goes into the field through the behavior's own pose, so that
+    # ball and robot are always in one consistent frame.
+    if estimate.valid and inputs.pose.valid:
         ball_field: Point | None = (estimate.x_m, estimate.y_m)
     elif pose is not None and ball_rel is not None:
         ball_field = robot_to_field(pose, *ball_rel)
