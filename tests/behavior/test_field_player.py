@@ -2,11 +2,13 @@
 
 from __future__ import annotations
 
+import dataclasses
 import math
 
 import pytest
 
 from robotstadium.behavior.field_player import FieldPlayerBehavior
+from robotstadium.behavior.field_player_config import DEFAULT_FIELD_PLAYER
 from robotstadium.behavior.geometry import direction_rad, goal_centre, wrap_rad
 from robotstadium.field import DEFAULT_FIELD
 from robotstadium.representations import RobotPose
@@ -126,7 +128,7 @@ def test_ball_lost_during_the_walk_goes_back_to_search():
 
 def test_side_kick_when_the_goal_is_ninety_degrees_off():
     world = ToyWorld(RobotPose(1.7, 0.9, -math.pi / 2 - 0.2), (1.7, 0.6))  # close: T7, no walk first
-    behavior = FieldPlayerBehavior()
+    behavior = FieldPlayerBehavior(dataclasses.replace(DEFAULT_FIELD_PLAYER, side_kick_enabled=True))
     run(world, behavior, lambda w, b: len(w.kicks) > 0, max_time_s=30.0)
     kick = world.kicks[0]
     assert [r.event for r in behavior.log if r.event in ("T6", "T7")] == ["T7"]
@@ -195,4 +197,12 @@ def test_a_ball_estimate_made_with_a_lost_pose_does_not_mislead_it():
     behavior = FieldPlayerBehavior()
     run(world, behavior, lambda w, b: w.goal is not None, max_time_s=90.0)
     assert world.goal == "yellow"
+    _assert_kicks_toward_goal(world)
+
+
+def test_by_default_the_same_start_uses_a_forward_kick():
+    world = ToyWorld(RobotPose(1.7, 0.9, -math.pi / 2 - 0.2), (1.7, 0.6))
+    behavior = FieldPlayerBehavior()
+    run(world, behavior, lambda w, b: len(w.kicks) > 0, max_time_s=40.0)
+    assert world.kicks and world.kicks[0].style == "forward" and world.kicks[0].hit
     _assert_kicks_toward_goal(world)

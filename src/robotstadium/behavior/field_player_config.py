@@ -60,7 +60,9 @@ class FieldPlayerConfig:
     kick_tolerance_scale: float = 1.0
     kick_heading_tolerance_rad: float = 7.0 * DEG  # 3 m away: 0.37 m off, inside the posts
     positioned_hold_s: float = 0.2  # inside the tolerances this long: T10
-    side_kick_enabled: bool = True
+    #: off by default: in stadium trials both side kicks after a walk toppled the robot at the end
+    #: of the kick (standing still they did not); the forward kick never did
+    side_kick_enabled: bool = False
     side_kick_window_rad: float = 20.0 * DEG  # goal direction within 90 +- this: side kick
     fine_position_within_m: float = 0.2  # nearer the stance: walk_to steps from the ball percept
     fine_exit_factor: float = 2.0  # ... until the ball is this many times farther off the spot
