@@ -99,3 +99,37 @@ def test_a_robot_off_the_field_too_long_is_removed_then_returns(sim):
     assert any(e.kind == "penalty" and e.detail["robot"] == 0 for e in ref.events)
     _ticks(sim, ref, 60)
     assert any(e.kind == "unpenalised" for e in ref.events)
+
+
+class _Hand:
+    """Only the referee's hand of a simulator: records where robots are put."""
+
+    def __init__(self):
+        self.placed = []
+
+    def place_robot(self, robot, placement):
+        self.placed.append((robot, placement))
+
+
+def _robot(upright):
+    from robotstadium.stadium.truth import RobotTruth
+
+    return RobotTruth(0.5, 0.5, 0.0, 0.3 if upright else 0.1, 0.0, 0.0 if upright else 1.5, upright, not upright)
+
+
+@pytest.mark.parametrize("up_s, removed", [(0.5, True), (3.0, False)])
+def test_failed_get_up_attempts_do_not_reset_the_incapable_count(up_s, removed):
+    from robotstadium.stadium.truth import WorldTruth
+
+    ref = Referee(RefereeConfig(players_per_team=1))
+    hand = _Hand()
+    t = 0.0
+    while t < 30.0:  # lying 4 s, then up for up_s, again and again
+        upright = (t % (4.0 + up_s)) >= 4.0
+        ref._watch_robots(hand, t, truth=WorldTruth(t, (_robot(upright), _robot(True)), None))
+        t = round(t + 0.1, 1)
+    assert (0 in ref.penalties) == removed
+    if removed:
+        assert [r for r, _ in hand.placed] == [0]
+        event = next(e for e in ref.events if e.kind == "penalty")
+        assert 20.0 <= event.time_s <= 21.0 and event.detail["why"] == "fallen too long"

@@ -48,12 +48,17 @@ def start_placements(players_per_team: int) -> list[Placement]:
 
 
 class FallCounter:
-    """Falls seen in the ground truth (upright -> not upright), by the game state they began in:
-    the measure of whether robots walk in, position and play without falling."""
+    """Falls seen in the ground truth (upright for a while -> not upright), by the game state they
+    began in, each with where it happened and how near the nearest other robot was (a collision or
+    not): the measure of whether robots walk in, position and play without falling. A get-up
+    attempt that rises and falls back is part of the same fall."""
 
-    def __init__(self, robots: int, every_ticks: int = 10) -> None:
+    def __init__(self, robots: int, every_ticks: int = 10, up_for_s: float = 2.0) -> None:
         self.upright = [True] * robots
+        self.up_since = [0.0] * robots
+        self.up_for_s = up_for_s
         self.by_state: dict[str, int] = {}
+        self.falls: list[dict] = []
         self.every_ticks = every_ticks
         self._tick = 0
 
@@ -61,10 +66,17 @@ class FallCounter:
         self._tick += 1
         if self._tick % self.every_ticks:
             return  # a fall lasts far longer than 0.1 s: sampling keeps truth() off the hot path
-        for r, robot in enumerate(sim.truth().robots):
-            if self.upright[r] and not robot.upright:
+        robots = sim.truth().robots
+        for r, robot in enumerate(robots):
+            if robot.upright and not self.upright[r]:
+                self.up_since[r] = sim.time_s
+            if self.upright[r] and not robot.upright and sim.time_s - self.up_since[r] >= self.up_for_s:
                 state = ["INITIAL", "READY", "SET", "PLAYING", "FINISHED"][referee.state]
                 self.by_state[state] = self.by_state.get(state, 0) + 1
+                nearest = min((math.hypot(o.x_m - robot.x_m, o.y_m - robot.y_m) for k, o in enumerate(robots) if k != r),
+                              default=math.inf)
+                self.falls.append({"t": round(sim.time_s, 2), "robot": r, "state": state, "penalised": r in referee.penalties,
+                                   "x_m": round(robot.x_m, 2), "y_m": round(robot.y_m, 2), "nearest_robot_m": round(nearest, 2)})
             self.upright[r] = robot.upright
 
 
@@ -150,6 +162,7 @@ def run_match(cfg: MatchConfig, on_tick: Callable[[float, list[int]], None] | No
             events_file.close()
         summary = _summary(referee, sim, wall0, n, completed, counters)
         summary["falls_by_state"] = dict(falls.by_state)
+        summary["falls"] = falls.falls
         # the machine is shared: CPU time says what the match costs, wall time what it took
         summary["cpu_time_s"] = round(time.process_time() - cpu0, 2)
         summary["rtf_cpu"] = round(sim.time_s / summary["cpu_time_s"], 3) if summary["cpu_time_s"] > 0 else None

@@ -30,6 +30,8 @@ class RefereeConfig:
     packet_interval_s: float = 0.5
     removal_s: float = 30.0
     incapable_after_s: float = 20.0  # fallen this long without getting up: removed
+    #: upright this long ends a fall; a get-up attempt that rises and falls back does not
+    recovered_after_s: float = 2.0
     off_field_after_s: float = 5.0
     off_field_margin_m: float = 0.4
     goal_difference_limit: int = 10
@@ -66,6 +68,7 @@ class Referee:
         self.secondary: tuple[int, int, float] = (SecondaryState.NORMAL, 0, 0.0)  # state, team index, until
         self.penalties: dict[int, tuple[int, float]] = {}  # robot index -> (penalty, until time)
         self._fallen_since: dict[int, float] = {}
+        self._up_since: dict[int, float] = {}
         self._off_since: dict[int, float] = {}
         self._last_touch_team: int | None = None
         self._next_packet_s = 0.0
@@ -157,8 +160,9 @@ class Referee:
                 continue
             if not robot.upright:
                 self._fallen_since.setdefault(r, t)
-            else:
-                self._fallen_since.pop(r, None)
+                self._up_since.pop(r, None)
+            elif t - self._up_since.setdefault(r, t) >= cfg.recovered_after_s:
+                self._fallen_since.pop(r, None)  # up for good, not a failed get-up attempt
             off = off_field and not f.inside_field(robot.x_m, robot.y_m, margin_m=-cfg.off_field_margin_m)
             if off:
                 self._off_since.setdefault(r, t)
