@@ -1,14 +1,18 @@
 """Standing up after a fall (SPEC section 6, paper section V.A.3), from keyframed data files.
 
-Lying on the back, the robot plays `get_up_back.json`. Lying face down it first plays
-`roll_over_front.json` when the configuration says so (the paper's robot could only stand up
-facing up), or `get_up_front.json` directly. After each motion the fall detector decides what
-comes next: upright means done; still lying means another attempt from whichever side now faces
-up, at most `max_attempts` motions in all, after which the get-up reports failure (the behavior
-may ask again).
+Lying face down, the robot plays `get_up_front.json`: it gets up over its feet, the way a Nao
+does. Lying on the back it first rolls onto its front (`roll_over_back.json`), because in this
+model no get-up from the back stands: with the hip pitch stopping at -88 deg and the ankle at
+-68 deg, a robot sitting on its pelvis cannot bring its centre of mass over its feet, while
+from the front the folded legs lift the pelvis onto the feet (see the motion files). The
+paper's way -- roll a face-down robot onto its back, then `get_up_back.json` -- stays available
+in `GetUpConfig`. After each motion the fall detector decides what comes next: upright means
+done; still lying means another attempt from whichever side now faces up, at most
+`max_attempts` motions in all, after which the get-up reports failure (the behavior may ask
+again).
 
     get_up = GetUp()
-    get_up.start(frame, "fallen_back")        # from the fall detector's state
+    get_up.start(frame, "fallen_front")       # from the fall detector's state
     command = get_up.step(frame, fall_state)  # every tick until get_up.finished
 """
 
@@ -25,10 +29,16 @@ from robotstadium.motion.poses import STAND_POSE_RAD
 from robotstadium.representations import ActuatorCommand, FallState, SensorFrame
 
 
+#: Motions that only turn the robot over: after one, the next motion starts as soon as the robot
+#: lies again (there is no "upright" to wait for).
+ROLLS = ("roll_over_front", "roll_over_back")
+
+
 @dataclass(frozen=True)
 class GetUpConfig:
-    roll_over_when_front: bool = True  # the paper's way: roll onto the back, then the back get-up
-    max_attempts: int = 4
+    roll_over_when_front: bool = False  # the paper's way: roll onto the back, then the back get-up
+    roll_over_when_back: bool = False  # this model's way: roll onto the front, then the front get-up
+    max_attempts: int = 5
     settle_s: float = 0.3  # lie still this long before starting (the bounce after the impact)
     upright_wait_s: float = 0.6  # after the motion, time for the detector to confirm "upright"
 
@@ -41,7 +51,7 @@ def _motion(name: str) -> KeyframeMotion:
 def motion_for(fall_state: FallState, config: GetUpConfig = GetUpConfig()) -> str:
     """The data file to play for a robot lying as `fall_state` says."""
     if fall_state == "fallen_back":
-        return "get_up_back"
+        return "roll_over_back" if config.roll_over_when_back else "get_up_back"
     if fall_state == "fallen_front":
         return "roll_over_front" if config.roll_over_when_front else "get_up_front"
     raise ValueError(f"no get-up motion for a robot that is {fall_state!r}")
@@ -96,10 +106,10 @@ class GetUp:
         # The motion is over: confirm the result with the detector before deciding.
         if self._motion_over_s is None:
             self._motion_over_s = frame.time_s
-        if fall_state == "upright" and self.motion_name != "roll_over_front":
+        if fall_state == "upright" and self.motion_name not in ROLLS:
             self.finished = self.succeeded = True
         elif fall_state in ("fallen_front", "fallen_back") and (
-            self.motion_name == "roll_over_front" or frame.time_s - self._motion_over_s >= self.config.upright_wait_s
+            self.motion_name in ROLLS or frame.time_s - self._motion_over_s >= self.config.upright_wait_s
         ):
             if self.attempts >= self.config.max_attempts:
                 self.finished = True
@@ -107,11 +117,12 @@ class GetUp:
                 self._begin(frame, fall_state)
                 return self._player.step(frame)
         elif frame.time_s - self._motion_over_s >= 3.0 * self.config.upright_wait_s:
-            # Neither clearly up nor clearly lying (e.g. sitting): try again from the back.
+            # Neither clearly up nor clearly lying (e.g. sitting or on a flank): try again as the
+            # tilt says, face down if the torso leans forward.
             if self.attempts >= self.config.max_attempts:
                 self.finished = True
             else:
-                self._begin(frame, "fallen_back")
+                self._begin(frame, "fallen_front" if frame.inertial_pitch_rad > 0 else "fallen_back")
                 return self._player.step(frame)
         return self._player.step(frame)
 
