@@ -22,17 +22,10 @@ def sim():
 def test_the_get_up_motion_depends_on_the_side_facing_up():
     assert motion_for("fallen_front") == "get_up_front"  # over the feet, like a Nao
     assert motion_for("fallen_front", GetUpConfig(roll_over_when_front=True)) == "roll_over_front"  # the paper
+    assert motion_for("fallen_back") == "roll_over_back"  # then the front get-up
     assert motion_for("fallen_back", GetUpConfig(roll_over_when_back=False)) == "get_up_back"
-    assert motion_for("fallen_back", GetUpConfig(roll_over_when_back=True)) == "roll_over_back"
     with pytest.raises(ValueError, match="upright"):
         motion_for("upright")
-
-
-# The get-up from the back does not work yet in this model: the robot sits up and rises onto its
-# feet for a moment, then tips back (hip pitch stops at -88 deg, ankle at -68 deg: the centre of
-# mass stays ~10 cm behind the feet). Recorded as an expected failure, strict, so that the marker
-# must go the day it works.
-GETUP_BACK_NOT_YET = pytest.mark.xfail(strict=True, reason="from the back no motion stands yet (COM ~10 cm behind the feet)")
 
 
 def test_a_push_backwards_lays_the_robot_on_its_back_and_the_get_up_starts(sim):
@@ -49,8 +42,8 @@ def test_a_robot_pushed_onto_its_front_stands_up_over_its_feet(sim):
     assert trial.attempts == 1
 
 
-@GETUP_BACK_NOT_YET
-def test_a_robot_pushed_onto_its_back_stands_up_again(sim):
+def test_a_robot_pushed_onto_its_back_rolls_onto_its_front_and_stands_up(sim):
     trial = fall_trial(sim, "back", seed=1, config=ONE_GET_UP)
     assert trial.fell_side == "back" and trial.detected_as == "fallen_back"
     assert trial.stood_up, trial
+    assert trial.attempts == 2  # the roll, then the get-up from the front
