@@ -23,7 +23,7 @@ from functools import lru_cache
 
 import numpy as np
 
-from robotstadium import nao
+from robotstadium import kinematics, nao
 from robotstadium.motion.keyframes import KeyframeMotion, KeyframePlayer, load_motion
 from robotstadium.motion.poses import STAND_POSE_RAD
 from robotstadium.representations import ActuatorCommand, FallState, SensorFrame
@@ -41,6 +41,15 @@ class GetUpConfig:
     max_attempts: int = 5
     settle_s: float = 0.3  # lie still this long before starting (the bounce after the impact)
     upright_wait_s: float = 0.6  # after the motion, time for the detector to confirm "upright"
+    # Balance while rising on the feet: the keyframes put the centre of mass over the feet for the
+    # nominal robot, but a robot that landed a little differently rises a little off; the ankles
+    # move the centre of mass back over the feet (a keyframed rise alone tipped back in 1 of 10).
+    balance_from_keyframe: str = "r20"  # in get_up_front: from this keyframe to the end (earlier,
+    # the hands still carry part of the weight and the centre of mass is meant to be ahead)
+    balance_gain_rad_per_m: float = 6.0  # ankle pitch per metre of centre of mass ahead of the feet
+    balance_damping_s: float = 0.05  # ankle pitch per rad/s of torso pitch rate
+    balance_limit_rad: float = 0.25
+    balance_load_n: float = 15.0  # the feet carry at least this (else the robot is not on them)
 
 
 @lru_cache(maxsize=None)
@@ -102,7 +111,7 @@ class GetUp:
             self._begin(frame, self._side if self._side != "falling" else "fallen_back")
         assert self._player is not None
         if not self._player.done(frame.time_s):
-            return self._player.step(frame)
+            return self._balanced(frame, self._player.step(frame))
         # The motion is over: confirm the result with the detector before deciding.
         if self._motion_over_s is None:
             self._motion_over_s = frame.time_s
@@ -124,7 +133,44 @@ class GetUp:
             else:
                 self._begin(frame, "fallen_front" if frame.inertial_pitch_rad > 0 else "fallen_back")
                 return self._player.step(frame)
-        return self._player.step(frame)
+        return self._balanced(frame, self._player.step(frame))
+
+    def _balanced(self, frame: SensorFrame, command: ActuatorCommand) -> ActuatorCommand:
+        """The command with the ankle pitch corrected while the robot rises on its feet."""
+        c = self.config
+        player = self._player
+        if self.motion_name != "get_up_front" or player is None:
+            return command
+        names = [k.name for k in player.motion.keyframes]
+        start = names.index(c.balance_from_keyframe) if c.balance_from_keyframe in names else len(names)
+        if player.keyframe_index(frame.time_s) < start or float(np.sum(frame.foot_pressure_n)) < c.balance_load_n:
+            return command
+        ahead_m = com_ahead_of_feet_m(frame)
+        delta = c.balance_gain_rad_per_m * ahead_m + c.balance_damping_s * float(frame.gyro_radps[1])
+        delta = float(np.clip(delta, -c.balance_limit_rad, c.balance_limit_rad))
+        q = command.joint_targets_rad.copy()
+        for name in ("LAnklePitch", "RAnklePitch"):
+            q[nao.JOINT_INDEX[name]] += delta  # toes down when the centre of mass is ahead
+        return ActuatorCommand(nao.clamp_to_limits(q), command.stiffness)
+
+
+def com_ahead_of_feet_m(frame: SensorFrame) -> float:
+    """How far the centre of mass is ahead of the middle of the soles, horizontally (m).
+
+    From the measured joint angles (where the centre of mass and the soles are in the torso frame)
+    and the inertial roll and pitch (which way is down): the robot's own estimate, no ground truth.
+    """
+    q = np.asarray(frame.joint_angles_rad, dtype=float)
+    soles = kinematics.sole_transforms(q)
+    middle = (soles["left"][:3, 3] + soles["right"][:3, 3]) / 2.0
+    forward = soles["left"][:3, 0] + soles["right"][:3, 0]
+    middle = middle + forward / np.linalg.norm(forward) * nao.SOLE_CENTER_X_M
+    tilt = kinematics.rotation_about((0, 1, 0), frame.inertial_pitch_rad) @ kinematics.rotation_about(
+        (1, 0, 0), frame.inertial_roll_rad)
+    offset = tilt @ (kinematics.centre_of_mass(q) - middle)
+    forward = tilt @ forward
+    horizontal = np.array([forward[0], forward[1], 0.0])
+    return float(offset @ horizontal / max(np.linalg.norm(horizontal), 1e-6))
 
 
 def _limp_hold(frame: SensorFrame) -> ActuatorCommand:
