@@ -24,6 +24,7 @@ from functools import lru_cache
 import numpy as np
 
 from robotstadium import kinematics, nao
+from robotstadium.motion.fall_detector import up_vector
 from robotstadium.motion.keyframes import KeyframeMotion, KeyframePlayer, load_motion
 from robotstadium.motion.poses import STAND_POSE_RAD
 from robotstadium.representations import ActuatorCommand, FallState, SensorFrame
@@ -41,6 +42,8 @@ class GetUpConfig:
     max_attempts: int = 5
     settle_s: float = 0.3  # lie still this long before starting (the bounce after the impact)
     upright_wait_s: float = 0.6  # after the motion, time for the detector to confirm "upright"
+    roll_settle_s: float = 0.4  # after a roll, time to come to rest before the get-up starts
+    flank_up_y: float = 0.7  # lying on a flank: "up" this close to the torso's y axis
     # Balance while rising on the feet: the keyframes put the centre of mass over the feet for the
     # nominal robot, but a robot that landed a little differently rises a little off; the ankles
     # move the centre of mass back over the feet (a keyframed rise alone tipped back in 1 of 10).
@@ -95,6 +98,11 @@ class GetUp:
 
     def _begin(self, frame: SensorFrame, fall_state: FallState) -> None:
         self.motion_name = motion_for(fall_state, self.config)
+        up = up_vector(frame.inertial_roll_rad, frame.inertial_pitch_rad)
+        if self.motion_name == "get_up_front" and self.config.roll_over_when_back and abs(up[1]) > self.config.flank_up_y:
+            # Left on a flank by a roll (the detector calls it face down): the front get-up from
+            # there throws the robot onto its back, so finish the roll first.
+            self.motion_name = "roll_over_back"
         self._player = KeyframePlayer(_motion(self.motion_name), frame)
         self._motion_over_s = None
         self.attempts += 1
@@ -118,7 +126,8 @@ class GetUp:
         if fall_state == "upright" and self.motion_name not in ROLLS:
             self.finished = self.succeeded = True
         elif fall_state in ("fallen_front", "fallen_back") and (
-            self.motion_name in ROLLS or frame.time_s - self._motion_over_s >= self.config.upright_wait_s
+            frame.time_s - self._motion_over_s >= (self.config.roll_settle_s if self.motion_name in ROLLS
+                                                   else self.config.upright_wait_s)
         ):
             if self.attempts >= self.config.max_attempts:
                 self.finished = True
