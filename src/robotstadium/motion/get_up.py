@@ -39,7 +39,7 @@ ROLLS = ("roll_over_front", "roll_over_back")
 class GetUpConfig:
     roll_over_when_front: bool = False  # the paper's way: roll onto the back, then the back get-up
     roll_over_when_back: bool = True  # this model's way: roll onto the front, then the front get-up
-    max_attempts: int = 5
+    max_attempts: int = 8
     settle_s: float = 0.3  # lie still this long before starting (the bounce after the impact)
     upright_wait_s: float = 0.6  # after the motion, time for the detector to confirm "upright"
     roll_settle_s: float = 0.4  # after a roll, time to come to rest before the get-up starts
