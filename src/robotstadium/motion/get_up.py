@@ -2,11 +2,12 @@
 
 Lying face down, the robot plays `get_up_front.json`: it gets up over its feet, the way a Nao
 does. Lying on the back it first rolls onto its front (`roll_over_back.json`), because in this
-model no get-up from the back stands: with the hip pitch stopping at -88 deg and the ankle at
--68 deg, a robot sitting on its pelvis cannot bring its centre of mass over its feet, while
-from the front the folded legs lift the pelvis onto the feet (see the motion files). The
-paper's way -- roll a face-down robot onto its back, then `get_up_back.json` -- stays available
-in `GetUpConfig`. After each motion the fall detector decides what comes next: upright means
+model the get-up from the back does not stand: with the hip pitch stopping at -88 deg and the
+ankle at -68 deg, a robot sitting on its pelvis cannot bring its centre of mass over its feet,
+while from the front the folded, splayed legs lift the pelvis onto the feet (see the motion
+files). While it rises on its feet, the ankles keep the centre of mass over the soles, estimated
+from the joint angles and the inertial unit. The paper's way -- roll a face-down robot onto its
+back, then `get_up_back.json` -- stays available in `GetUpConfig`. After each motion the fall detector decides what comes next: upright means
 done; still lying means another attempt from whichever side now faces up, at most
 `max_attempts` motions in all, after which the get-up reports failure (the behavior may ask
 again).
@@ -30,8 +31,8 @@ from robotstadium.motion.poses import STAND_POSE_RAD
 from robotstadium.representations import ActuatorCommand, FallState, SensorFrame
 
 
-#: Motions that only turn the robot over: after one, the next motion starts as soon as the robot
-#: lies again (there is no "upright" to wait for).
+#: Motions that only turn the robot over: after one, the next motion starts once the robot has
+#: lain for `roll_settle_s` (there is no "upright" to wait for).
 ROLLS = ("roll_over_front", "roll_over_back")
 
 
