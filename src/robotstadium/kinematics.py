@@ -7,6 +7,8 @@ about its axis; RHipYawPitch always equals LHipYawPitch (one motor).
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from robotstadium import nao
@@ -42,12 +44,33 @@ def _joint_value(joint_angles_rad: np.ndarray, name: str) -> float:
     return float(joint_angles_rad[nao.JOINT_INDEX[name]])
 
 
+def _precompute():
+    """Per joint of the chain: its skew matrix K and K^2 (Rodrigues) and its offset, once."""
+    out = []
+    for j in _CHAIN:
+        a = np.asarray(j.axis, dtype=float)
+        a = a / np.linalg.norm(a)
+        k = np.array([[0, -a[2], a[1]], [a[2], 0, -a[0]], [-a[1], a[0], 0]])
+        index = nao.JOINT_INDEX["LHipYawPitch" if j.name == "RHipYawPitch" else j.name]
+        out.append((j.link, j.parent_link, index, k, k @ k, np.asarray(nao.JOINT_OFFSETS_M[j.name], float)))
+    return tuple(out)
+
+
+_PRECOMPUTED = _precompute()
+_EYE3 = np.eye(3)
+
+
 def link_transforms(joint_angles_rad: np.ndarray) -> dict[str, np.ndarray]:
     """Pose of every link's joint frame in the torso frame."""
     frames = {"torso": np.eye(4)}
-    for j in _CHAIN:
-        local = transform(rotation_about(j.axis, _joint_value(joint_angles_rad, j.name)), nao.JOINT_OFFSETS_M[j.name])
-        frames[j.link] = frames[j.parent_link] @ local
+    q = np.asarray(joint_angles_rad, dtype=float)
+    for link, parent, index, k, k2, offset in _PRECOMPUTED:
+        angle = q[index]
+        local = np.empty((4, 4))
+        local[:3, :3] = _EYE3 + math.sin(angle) * k + (1.0 - math.cos(angle)) * k2
+        local[:3, 3] = offset
+        local[3] = (0.0, 0.0, 0.0, 1.0)
+        frames[link] = frames[parent] @ local
     return frames
 
 
