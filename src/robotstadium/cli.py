@@ -24,7 +24,7 @@ def _register() -> None:
 
     stadium_commands.register(app)
     for module in (
-        "robotstadium.motion.commands",
+        "robotstadium.tools.motion_commands",
         "robotstadium.perception.commands",
         "robotstadium.behavior.commands",
         "robotstadium.gamecontroller.commands",

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from dataclasses import replace
 
-from robotstadium.motion.bench_walk import make_simulation
+from robotstadium.tools.motion_bench_walk import make_simulation
 from robotstadium.motion.engine import MotionEngine
 from robotstadium.motion.kicks import kick_geometry
 from robotstadium.representations import MotionRequest

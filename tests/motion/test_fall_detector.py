@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from robotstadium import nao
-from robotstadium.motion.bench_falls import torso_touches_ground
+from robotstadium.tools.motion_bench_falls import torso_touches_ground
 from robotstadium.motion.fall_detector import FallDetector, protective_command, up_vector
 from robotstadium.motion.poses import STAND_POSE_RAD
 from robotstadium.representations import ActuatorCommand, SensorFrame

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from robotstadium import nao
-from robotstadium.motion.bench_falls import FallTrialConfig, fall_trial
+from robotstadium.tools.motion_bench_falls import FallTrialConfig, fall_trial
 from robotstadium.motion.get_up import GetUpConfig, com_ahead_of_feet_m, motion_for
 from robotstadium.motion.poses import STAND_POSE_RAD
 from robotstadium.representations import SensorFrame

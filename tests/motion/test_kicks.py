@@ -6,7 +6,7 @@ import math
 
 import pytest
 
-from robotstadium.motion.bench_keyframes import KeyframeBenchConfig, kick_trial
+from robotstadium.tools.motion_bench_keyframes import KeyframeBenchConfig, kick_trial
 from robotstadium.motion.kicks import kick_geometry
 from robotstadium.stadium.simulation import Simulation, StadiumConfig
 

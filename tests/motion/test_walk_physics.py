@@ -6,7 +6,7 @@ import math
 
 import pytest
 
-from robotstadium.motion.bench_walk import WalkTrialConfig, turn_trial, walk_trial
+from robotstadium.tools.motion_bench_walk import WalkTrialConfig, turn_trial, walk_trial
 
 
 @pytest.mark.parametrize("seed", [11])
@@ -29,7 +29,7 @@ def test_turn_of_90_degrees_ends_within_5_degrees():
 
 
 def test_side_steps_reach_a_lateral_target():
-    from robotstadium.motion.bench_walk import make_simulation, run_request
+    from robotstadium.tools.motion_bench_walk import make_simulation, run_request
     from robotstadium.representations import MotionRequest
 
     request = MotionRequest(kind="walk_to", dy_m=0.12, request_id=1)

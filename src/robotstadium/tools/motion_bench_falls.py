@@ -17,7 +17,7 @@ from robotstadium.stadium.simulation import Placement, Simulation  # isort: skip
 import mujoco  # noqa: E402
 import numpy as np  # noqa: E402
 
-from robotstadium.motion.bench_video import Video
+from robotstadium.tools.motion_bench_video import Video
 from robotstadium.motion.fall_detector import FallDetector, protective_command
 from robotstadium.motion.get_up import GetUp
 from robotstadium.motion.poses import STAND_POSE_RAD

@@ -5,7 +5,7 @@
 `kick_falls`, `getup_success_front`, `getup_success_back` (fractions over falls caused by a push)
 and `fall_detect_latency_s` (worst case, from the torso touching the carpet), and writes MP4s of a
 kick and of a get-up. The controllers see only SensorFrames; ground truth is read here only to
-score them. Standalone: `python -m robotstadium.motion.bench_keyframes --json [--out DIR]`.
+score them. Standalone: `python -m robotstadium.tools.motion_bench_keyframes --json [--out DIR]`.
 """
 
 from __future__ import annotations
@@ -19,8 +19,8 @@ from pathlib import Path
 
 import numpy as np
 
-from robotstadium.motion.bench_falls import FallTrial, fall_trial
-from robotstadium.motion.bench_video import Video
+from robotstadium.tools.motion_bench_falls import FallTrial, fall_trial
+from robotstadium.tools.motion_bench_video import Video
 from robotstadium.motion.fall_detector import FallDetector, protective_command
 from robotstadium.motion.keyframes import KeyframePlayer
 from robotstadium.motion.kicks import KickFoot, KickStyle, kick_geometry, kick_motion

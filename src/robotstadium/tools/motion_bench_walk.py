@@ -107,7 +107,7 @@ def turn_trial(seed: int, angle_rad: float, config: WalkTrialConfig = WalkTrialC
 def _video(out_dir: Path | None, name: str):
     if out_dir is None:
         return None
-    from robotstadium.motion.bench_video import Video
+    from robotstadium.tools.motion_bench_video import Video
 
     out_dir.mkdir(parents=True, exist_ok=True)
     return Video(out_dir / name, azimuth_deg=120.0)

@@ -2,7 +2,7 @@
 
 The bench is a list of sections, each a function (out_dir, seed, trials, log) -> dict of keys;
 their dicts are merged in order. The walk section is here; the keyframe section (kicks, get-ups,
-fall detection) comes from `motion.bench_keyframes`. A new section is one more entry in
+fall detection) comes from `tools.motion_bench_keyframes`. A new section is one more entry in
 `BENCH_SECTIONS`.
 """
 
@@ -21,13 +21,13 @@ Section = Callable[[Path | None, int, int, Callable[[str], None]], dict]
 
 
 def _walk_section(out_dir: Path | None, seed: int, trials: int, log: Callable[[str], None]) -> dict:
-    from robotstadium.motion.bench_walk import bench_walk
+    from robotstadium.tools.motion_bench_walk import bench_walk
 
     return bench_walk(trials=trials, seed=seed, out_dir=out_dir, log=log)
 
 
 def _keyframe_section(out_dir: Path | None, seed: int, trials: int, log: Callable[[str], None]) -> dict:
-    from robotstadium.motion.bench_keyframes import KeyframeBenchConfig, bench_keyframes
+    from robotstadium.tools.motion_bench_keyframes import KeyframeBenchConfig, bench_keyframes
 
     # 10 kicks of each kind and 10 falls from each side (issue 3 item 8), fewer when asked
     config = KeyframeBenchConfig(kicks_per_kind=min(10, trials), falls_per_side=min(10, trials))
