@@ -154,6 +154,9 @@ class MotionEngine:
                 self.walker.active = False
                 self._kick, self._pending, self.done = None, None, False
             self.motion = "falling" if fallen == "falling" else "fallen"
+        elif fallen == "upright" and self.motion in ("falling", "fallen"):
+            # upright again without a get-up (a stumble caught, or the referee stood it up): stand
+            self._begin_stand(frame)
         if request.request_id != self.request_id:
             self._accept(frame, request, fallen)
         elif self.refused is None:
