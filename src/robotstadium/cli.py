@@ -14,6 +14,7 @@ class UsageError(Exception):
 
 
 def fail(message: str) -> None:
+    """Bad input on the command line: a one-line message on stderr, exit code 2."""
     typer.echo(f"error: {message}", err=True)
     raise typer.Exit(2)
 

@@ -129,4 +129,4 @@ class Player:
                            self.last_image, self.behavior.log, dict(self.behavior.counts))
 
 
-__all__ = ["Player", "PlayerConfig", "PlayerDebug", "MotionRequest"]
+__all__ = ["Player", "PlayerConfig", "PlayerDebug"]

@@ -7,6 +7,8 @@ from pathlib import Path
 
 import typer
 
+from robotstadium.cli import fail as _fail
+
 from robotstadium.behavior.diagram import FORMATS, render
 from robotstadium.behavior.fsm import AutomatonTable
 from robotstadium.behavior.field_player_table import FIELD_PLAYER_TABLE
@@ -16,11 +18,6 @@ TABLES: dict[str, AutomatonTable] = {
     "field_player": FIELD_PLAYER_TABLE,
     "goalkeeper": GOALKEEPER_TABLE,
 }
-
-
-def _fail(message: str) -> None:
-    typer.echo(f"error: {message}", err=True)
-    raise typer.Exit(2)
 
 
 def fsm(

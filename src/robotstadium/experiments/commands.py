@@ -10,10 +10,7 @@ from typing import Optional
 
 import typer
 
-
-def _fail(message: str) -> None:
-    typer.echo(f"error: {message}", err=True)
-    raise typer.Exit(2)
+from robotstadium.cli import fail as _fail
 
 
 def _floats(text: str, count: int, name: str) -> tuple[float, ...]:

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import math
 import time
-from dataclasses import asdict, dataclass, field
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Callable
 
@@ -167,10 +167,3 @@ def _random_ball_spot(rng, f: FieldConfig, robot_x: float, robot_y: float) -> tu
         y = float(rng.uniform(-f.half_width_m + 0.3, f.half_width_m - 0.3))
         if math.hypot(x - robot_x, y - robot_y) > 0.5:
             return x, y
-
-
-def config_dict(cfg: EpisodeConfig) -> dict:
-    d = asdict(cfg)
-    d.pop("field")
-    d["out_dir"] = str(cfg.out_dir) if cfg.out_dir else None
-    return d

@@ -11,7 +11,6 @@ import math
 import sqlite3
 import time
 from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
-from dataclasses import replace
 from pathlib import Path
 from typing import Callable
 
@@ -132,4 +131,4 @@ def save_plots(out_dir: Path, summaries: list[dict]) -> list[Path]:
     return [path]
 
 
-__all__ = ["evaluate", "aggregate", "save_plots", "episode_config", "replace"]
+__all__ = ["evaluate", "aggregate", "save_plots", "episode_config"]

@@ -117,7 +117,6 @@ class Referee:
             if self.played_s >= cfg.half_s and not self.finished:
                 self._end_half(sim, t)
         self._release_penalties(sim, t)
-        self._read_returns(sim)
         self._send(sim, t)
 
     def _watch_ball(self, sim, t: float, truth) -> None:
@@ -214,9 +213,6 @@ class Referee:
         self._event(t, "finished", why=why, score=list(self.score))
 
     # --- the network ---------------------------------------------------------------------------
-    def _read_returns(self, sim) -> None:
-        pass  # return packets are routed by the match's network (see match.route_datagrams)
-
     def secs_remaining(self) -> int:
         return int(max(0.0, self.config.half_s - self.played_s))
 

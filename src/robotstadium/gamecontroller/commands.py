@@ -8,6 +8,8 @@ from pathlib import Path
 
 import typer
 
+from robotstadium.cli import fail as _fail
+
 from robotstadium.gamecontroller.client import ClientConfig, GameControllerClient
 from robotstadium.gamecontroller.codec import PacketError
 from robotstadium.gamecontroller.constants import (
@@ -20,11 +22,6 @@ from robotstadium.gamecontroller.json_view import decode_any_packet, game_contro
 from robotstadium.gamecontroller.sender import MatchSetup, PacketBuilder
 
 gc_app = typer.Typer(no_args_is_help=True, help="GameController packets: decode, listen, sample.")
-
-
-def _fail(message: str) -> None:
-    typer.echo(f"error: {message}", err=True)
-    raise typer.Exit(2)
 
 
 @gc_app.command("decode")

@@ -8,10 +8,7 @@ from pathlib import Path
 
 import typer
 
-
-def _fail(message: str) -> None:
-    typer.echo(f"error: {message}", err=True)
-    raise typer.Exit(2)
+from robotstadium.cli import fail as _fail
 
 
 def view(
