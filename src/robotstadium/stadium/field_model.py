@@ -97,7 +97,7 @@ def _goal_xml(cfg: FieldConfig, colour: str) -> str:
         parts.append(_cyl(f"white_goalframe_back_{colour}_{sy}", (back, sy * y, 0), (back, sy * y, top - r), fr, "white"))
     parts.append(_cyl(f"white_goalframe_backbar_{colour}", (back, -y, top - r), (back, y, top - r), fr, "white"))
     depth = cfg.goal_depth_m
-    net = f'contype="{WORLD_CONTYPE}" conaffinity="{ALL_ROBOTS_MASK | 1}" rgba="{_rgba("net_grey")}"'
+    net = f'contype="{WORLD_CONTYPE}" conaffinity="{ALL_ROBOTS_MASK | 1}" rgba="{_rgba("net_grey")}" group="{SPECTATOR_ONLY_GROUP}"'
     parts.append(f'<geom name="net_back_{colour}" type="box" pos="{back + s * 0.01:.3f} 0 {top / 2:.3f}" size="0.005 {y:.3f} {top / 2:.3f}" {net}/>')
     for sy in (-1, 1):
         parts.append(
@@ -122,7 +122,7 @@ def field_worldbody_xml(cfg: FieldConfig) -> str:
     """Worldbody children for the field (carpet, goals, beacons, lights) and the ball body."""
     b = cfg.ball
     carpet = (
-        f'<geom name="green_carpet" type="plane" size="{cfg.carpet_length_m / 2} {cfg.carpet_width_m / 2} 0.1" '
+        f'<geom name="green_carpet" type="plane" size="{cfg.carpet_length_m / 2} {cfg.carpet_width_m / 2} 10" '
         f'material="carpet" contype="{WORLD_CONTYPE}" conaffinity="{ALL_ROBOTS_MASK | 1}" friction="1 0.005 0.0001"/>'
     )
     ball = (
@@ -136,7 +136,32 @@ def field_worldbody_xml(cfg: FieldConfig) -> str:
         '<light name="sun" directional="true" pos="0 0 6" dir="0.2 0.1 -1" diffuse="0.55 0.55 0.55" '
         'specular="0 0 0" castshadow="false"/>'
     )
-    return "\n    ".join([lights, carpet, _goal_xml(cfg, "yellow"), _goal_xml(cfg, "blue"), _beacons_xml(cfg), ball])
+    parts = [lights, carpet, _goal_xml(cfg, "yellow"), _goal_xml(cfg, "blue"), _beacons_xml(cfg), ball]
+    return "\n    ".join(parts + _hall_walls_xml(cfg))
+
+
+#: geom groups: the nets are drawn for spectators only (translucent boxes cost llvmpipe about
+#: 0.3 ms an image and tell a robot nothing), the hall's walls for the robots' cameras only
+SPECTATOR_ONLY_GROUP = 2
+CAMERA_ONLY_GROUP = 3
+HALL_WALL_HEIGHT_M = 2.5
+HALL_WALL_HALF_THICKNESS_M = 0.05
+
+
+def _hall_walls_xml(cfg: FieldConfig) -> list[str]:
+    """Four grey walls standing on the carpet's edges, seen only by the robots' cameras (group 3).
+
+    They stand in for the skybox, which costs llvmpipe half a millisecond an image (and, on the
+    carpet's edge, no floor beyond it is needed); the overview keeps its sky. No collisions."""
+    t = HALL_WALL_HALF_THICKNESS_M
+    hx, hy = cfg.carpet_length_m / 2 + t, cfg.carpet_width_m / 2 + t
+    h = HALL_WALL_HEIGHT_M / 2
+    walls = {"wall_x+": (hx, 0, t, hy), "wall_x-": (-hx, 0, t, hy), "wall_y+": (0, hy, hx, t), "wall_y-": (0, -hy, hx, t)}
+    return [
+        f'<geom name="{name}" type="box" pos="{x} {y} {h}" size="{sx} {sy} {h}" rgba="0.62 0.64 0.68 1" '
+        f'group="{CAMERA_ONLY_GROUP}" contype="0" conaffinity="0"/>'
+        for name, (x, y, sx, sy) in walls.items()
+    ]
 
 
 def field_assets_xml(cfg: FieldConfig) -> str:

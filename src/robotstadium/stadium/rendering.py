@@ -51,8 +51,9 @@ def choose_backend() -> str:
         os.environ["MUJOCO_GL"] = backend
         os.environ["PYOPENGL_PLATFORM"] = backend
         os.environ["ROBOTSTADIUM_GL_CHECKED"] = backend  # child processes need not probe again
-        # llvmpipe's threads only compete with physics on a small machine
-        os.environ.setdefault("LP_NUM_THREADS", "1")
+        # llvmpipe rasterising in the calling thread (0) beats handing each small image to a
+        # worker thread (1 took 3.3 ms an image against 2.8 ms for 0, measured at 160x120)
+        os.environ.setdefault("LP_NUM_THREADS", "0")
         _CHOSEN = backend
         return backend
     raise RenderingUnavailable(

@@ -18,6 +18,7 @@ import numpy as np
 from robotstadium import kinematics, nao
 from robotstadium.representations import ActuatorCommand, CameraImage, SensorFrame
 from robotstadium.stadium import world
+from robotstadium.stadium.camera_render import RobotCameraRenderer
 from robotstadium.stadium.rendering import choose_backend
 from robotstadium.stadium.truth import RobotTruth, WorldTruth, quat_to_rpy, read_truth
 
@@ -71,7 +72,7 @@ class Simulation:
         self._index_model()
         self._nominal = (self.model.body_mass.copy(), self.model.body_inertia.copy(),
                          self.model.geom_friction.copy(), self.model.actuator_gainprm.copy())
-        self._renderer: mujoco.Renderer | None = None
+        self._renderer: RobotCameraRenderer | None = None
         self._overview: dict[tuple[int, int], mujoco.Renderer] = {}
         self.rng = np.random.default_rng(0)
         self.reset(0)
@@ -273,16 +274,10 @@ class Simulation:
         """The robot's camera image (RGB uint8), or the per-pixel class (index into world.LABELS)."""
         if self._renderer is None:
             choose_backend()
-            self._renderer = mujoco.Renderer(self.model, self.config.camera_height_px, self.config.camera_width_px)
-        r = self._renderer
-        r.update_scene(self.data, camera=f"r{robot}_{camera}")
+            self._renderer = RobotCameraRenderer(self.model, self.config.camera_height_px, self.config.camera_width_px)
         if not segmentation:
-            return r.render().copy()
-        r.enable_segmentation_rendering()
-        try:
-            seg = r.render()
-        finally:
-            r.disable_segmentation_rendering()
+            return self._renderer.render(self.data, f"r{robot}_{camera}")
+        seg = self._renderer.render(self.data, f"r{robot}_{camera}", segmentation=True)
         ids, types = seg[:, :, 0], seg[:, :, 1]
         labels = np.zeros(ids.shape, np.uint8)
         is_geom = (types == int(mujoco.mjtObj.mjOBJ_GEOM)) & (ids >= 0)

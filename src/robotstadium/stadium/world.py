@@ -46,7 +46,7 @@ def world_xml(cfg: WorldConfig) -> str:
   <option timestep="{cfg.physics_timestep_s}" integrator="implicitfast" cone="pyramidal"/>
   <statistic extent="5" center="0 0 0.3"/>
   <visual>
-    <quality shadowsize="0" offsamples="0" numslices="12" numstacks="6" numquads="1"/>
+    <quality shadowsize="0" offsamples="0" numslices="8" numstacks="4" numquads="1"/>
     <map znear="0.002" zfar="3"/>
     <headlight ambient="0.45 0.45 0.45" diffuse="0.35 0.35 0.35" specular="0 0 0"/>
     <global offwidth="1280" offheight="720"/>
