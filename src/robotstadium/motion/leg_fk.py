@@ -1,18 +1,18 @@
 """Fast forward kinematics of the legs for the 100 Hz loop: sole poses and the whole-body CoM.
 
 `kinematics.link_transforms` is the reference (general, all 25 links); the walk needs the legs'
-part several times per tick, so this module precomputes each leg joint's Rodrigues matrices and
-caches the upper body's mass moment, which only changes when the head or the arms move. The tests
+part several times per tick, so this module precomputes each leg joint's Rodrigues matrices (the
+chain itself runs compiled, in leg_kernels) and caches the upper body's mass moment, which only changes when the head or the arms move. The tests
 check it against `kinematics` to 1e-12.
 """
 
 from __future__ import annotations
 
-import math
 
 import numpy as np
 
 from robotstadium import kinematics, nao
+from robotstadium.motion.leg_kernels import leg_chain
 
 _LEG_LINKS = ("Pelvis", "Hip", "Thigh", "Tibia", "Ankle", "Foot")
 _LEG_JOINTS = ("HipYawPitch", "HipRoll", "HipPitch", "KneePitch", "AnklePitch", "AnkleRoll")
@@ -40,34 +40,18 @@ def _chain(prefix: str) -> dict[str, np.ndarray]:
         masses.append(mass)
         coms.append(com)
     return {"idx": np.array(idx), "k": np.array(ks), "k2": np.array(k2s), "offset": np.array(offsets, float),
-            "mass": np.array(masses), "com": np.array(coms, float)}
+            "mass": np.array(masses, float), "com": np.array(coms, float), "total_mass": float(sum(masses))}
 
 
 _CHAINS = {"left": _chain("L"), "right": _chain("R")}
-_EYE = np.eye(3)
-_SOLE_DOWN = np.array([0.0, 0.0, -nao.FOOT_HEIGHT_M])
 
 
 def _leg(q: np.ndarray, side: str) -> tuple[np.ndarray, np.ndarray, float]:
     """(sole transform, mass moment sum(m * c), mass) of one leg in the torso frame."""
     c = _CHAINS[side]
-    a = np.asarray(q)[c["idx"]]
-    # All six joint rotations at once (Rodrigues), then the chain: 3x3 products only.
-    local = _EYE + np.sin(a)[:, None, None] * c["k"] + (1.0 - np.cos(a))[:, None, None] * c["k2"]
-    rot = _EYE
-    pos = np.zeros(3)
-    rots = np.empty((6, 3, 3))
-    positions = np.empty((6, 3))
-    for i in range(6):
-        pos = pos + rot @ c["offset"][i]
-        rot = rot @ local[i]
-        rots[i], positions[i] = rot, pos
-    link_coms = positions + np.einsum("ijk,ik->ij", rots, c["com"])
-    moment = c["mass"] @ link_coms
-    sole = np.eye(4)
-    sole[:3, :3] = rot
-    sole[:3, 3] = pos + rot @ _SOLE_DOWN
-    return sole, moment, float(c["mass"].sum())
+    a = np.ascontiguousarray(np.asarray(q, float)[c["idx"]])
+    sole, moment = leg_chain(a, c["k"], c["k2"], c["offset"], c["mass"], c["com"], nao.FOOT_HEIGHT_M)
+    return sole, moment, c["total_mass"]
 
 
 class LegKinematics:

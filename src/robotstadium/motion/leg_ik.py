@@ -16,16 +16,15 @@ Targets are sole frames in the torso frame (4x4), as `kinematics.sole_transforms
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 
 import numpy as np
 
 from robotstadium import nao
+from robotstadium.motion import leg_kernels as kernels
 
 L_THIGH_M = nao.THIGH_LENGTH_M
 L_TIBIA_M = nao.TIBIA_LENGTH_M
-_EX = np.array([1.0, 0.0, 0.0])
 
 
 @dataclass(frozen=True)
@@ -45,6 +44,11 @@ def _leg(side: str) -> _LegModel:
 
 
 LEGS = {"left": _leg("left"), "right": _leg("right")}
+_LEFT_INDEX = np.array([nao.JOINT_INDEX[n] for n in nao.LEFT_LEG])
+_RIGHT_INDEX = np.array([nao.JOINT_INDEX[n] for n in nao.RIGHT_LEG])
+#: leg joints in JOINT_NAMES order (LHipYawPitch stands for both hips' shared motor)
+_LEG_NAMES = tuple(n for n in nao.JOINT_NAMES if n in set(nao.LEFT_LEG) | set(nao.RIGHT_LEG))
+_LEG_INDEX = np.array([nao.JOINT_INDEX[n] for n in _LEG_NAMES])
 
 
 @dataclass(frozen=True)
@@ -71,80 +75,34 @@ class LegsSolution:
     clamped_joints: tuple[str, ...] = ()  # leg joints that the limits cut
 
 
-def _cross(u: np.ndarray, v: np.ndarray) -> np.ndarray:
-    # np.cross is ten times slower on 3-vectors, and this runs several times a tick
-    return np.array([u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]])
-
-
-def _ankle_target(sole_in_torso: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Ankle-roll frame origin and rotation from a sole frame (the sole is FootHeight below)."""
-    rot = sole_in_torso[:3, :3]
-    pos = sole_in_torso[:3, 3] + rot @ np.array([0.0, 0.0, nao.FOOT_HEIGHT_M])
-    return pos, rot
-
-
 def exact_hip_yaw_pitch(side: str, sole_in_torso: np.ndarray) -> float:
-    """The HipYawPitch angle that lets this leg reach its sole pose exactly."""
+    """The HipYawPitch angle that lets this leg reach its sole pose exactly.
+
+    The ankle target is the sole frame lifted by FootHeight; the foot's x axis must lie in the
+    leg plane: (R(h) ex) . w = cos h (ex . w) + sin h ((k x ex) . w) = 0 with w = (ankle - hip) x
+    foot x, ex orthogonal to the axis k. tan has period pi: the solution kept has the pelvis x
+    axis pointing forward."""
     leg = LEGS[side]
-    pos, rot = _ankle_target(sole_in_torso)
-    w = _cross(pos - leg.hip_m, rot[:, 0])
-    # (R(h) ex) . w = cos h (ex . w) + sin h ((k x ex) . w) = 0; ex is orthogonal to the axis k.
-    a = float(w[0])
-    b = float(_cross(leg.hyp_axis, _EX) @ w)
-    if abs(a) < 1e-12:
-        return 0.0
-    h = math.atan2(-a, b)
-    # tan has period pi: keep the solution with the pelvis x axis pointing forward.
-    if h > math.pi / 2:
-        h -= math.pi
-    elif h < -math.pi / 2:
-        h += math.pi
-    return h
+    return kernels.exact_hip_yaw_pitch(leg.hip_m, leg.hyp_axis, _as_matrix(sole_in_torso), nao.FOOT_HEIGHT_M)
 
 
-def _hyp_rotation(leg: _LegModel, h: float) -> np.ndarray:
-    k = np.array([[0, -leg.hyp_axis[2], leg.hyp_axis[1]], [leg.hyp_axis[2], 0, -leg.hyp_axis[0]],
-                  [-leg.hyp_axis[1], leg.hyp_axis[0], 0]])
-    return np.eye(3) + math.sin(h) * k + (1.0 - math.cos(h)) * (k @ k)
+def _as_matrix(sole: np.ndarray) -> np.ndarray:
+    return np.ascontiguousarray(sole, dtype=float)
 
 
 def solve_leg(side: str, sole_in_torso: np.ndarray, hip_yaw_pitch_rad: float | None = None) -> LegSolution:
-    """Joint angles of one leg; HipYawPitch given (coupled) or chosen to make the leg exact."""
+    """Joint angles of one leg; HipYawPitch given (coupled) or chosen to make the leg exact.
+
+    In the pelvis frame (after HipYawPitch) hip roll puts the leg plane through the ankle; the
+    knee follows from the hip-ankle distance (law of cosines), hip pitch from the thigh's lean off
+    that line; ankle pitch and roll carry the sole normal onto the target's; what the coupling
+    could not give is the yaw between the reached and the wanted foot x axes. Compiled in
+    leg_kernels.solve_leg."""
     leg = LEGS[side]
-    h = exact_hip_yaw_pitch(side, sole_in_torso) if hip_yaw_pitch_rad is None else hip_yaw_pitch_rad
-    pos, rot = _ankle_target(sole_in_torso)
-    r_pelvis = _hyp_rotation(leg, h)
-    q = r_pelvis.T @ (pos - leg.hip_m)  # ankle in the pelvis frame
-    r_des = r_pelvis.T @ rot  # foot orientation in the pelvis frame
-    # Hip roll puts the leg plane through the ankle: Rx(r) (x, 0, z) with z < 0.
-    roll = math.atan2(q[1], -q[2])
-    c, s = math.cos(roll), math.sin(roll)
-    rx_t = np.array([[1, 0, 0], [0, c, s], [0, -s, c]])  # Rx(roll)^T
-    v = rx_t @ q  # (x, 0, z) in the leg plane
-    d = math.hypot(v[0], v[2])
-    d_max = L_THIGH_M + L_TIBIA_M
-    reach_error = max(0.0, d - d_max)
-    d = min(d, d_max - 1e-9)
-    cos_knee = (d * d - L_THIGH_M**2 - L_TIBIA_M**2) / (2 * L_THIGH_M * L_TIBIA_M)
-    knee = math.acos(max(-1.0, min(1.0, cos_knee)))
-    # Ankle at -d (sin beta, cos beta); the thigh leans forward of that line by alpha.
-    beta = math.atan2(-v[0], -v[2])
-    cos_alpha = (L_THIGH_M**2 + d * d - L_TIBIA_M**2) / (2 * L_THIGH_M * d)
-    alpha = math.acos(max(-1.0, min(1.0, cos_alpha)))
-    pitch = beta - alpha
-    # Ry(phi) Rx(ankle_roll) must carry z onto the target sole normal, seen from the leg plane.
-    m = rx_t @ r_des
-    nz = m[:, 2]
-    ankle_roll = math.atan2(-nz[1], math.hypot(nz[0], nz[2]))
-    phi = math.atan2(nz[0], nz[2])
-    ankle_pitch = phi - pitch - knee
-    # The yaw the coupling left: angle between the reached and the wanted foot x axes.
-    cr, sr = math.cos(ankle_roll), math.sin(ankle_roll)
-    cp, sp = math.cos(phi), math.sin(phi)
-    reached = np.array([[cp, sp * sr, sp * cr], [0, cr, -sr], [-sp, cp * sr, cp * cr]])
-    delta = reached.T @ m  # rotation about z only, when the normal matches
-    yaw_error = math.atan2(delta[1, 0], delta[0, 0])
-    return LegSolution(h, roll, pitch, knee, ankle_pitch, ankle_roll, yaw_error, reach_error)
+    h = exact_hip_yaw_pitch(side, sole_in_torso) if hip_yaw_pitch_rad is None else float(hip_yaw_pitch_rad)
+    values = kernels.solve_leg(leg.hip_m, leg.hyp_axis, _as_matrix(sole_in_torso), h,
+                               L_THIGH_M, L_TIBIA_M, nao.FOOT_HEIGHT_M)
+    return LegSolution(*values)
 
 
 def solve_legs(
@@ -164,10 +122,9 @@ def solve_legs(
     left = solve_leg("left", left_sole, h)
     right = solve_leg("right", right_sole, h)
     q = np.array(base_pose_rad, dtype=float)
-    for leg, sol in ((LEGS["left"], left), (LEGS["right"], right)):
-        for name, value in zip(leg.joints, sol.angles()):
-            q[nao.JOINT_INDEX[name]] = value
+    q[_LEFT_INDEX] = left.angles()
+    q[_RIGHT_INDEX] = right.angles()
     limited = nao.clamp_to_limits(q)
-    leg_names = set(nao.LEFT_LEG) | set(nao.RIGHT_LEG)
-    clamped = tuple(n for n in nao.JOINT_NAMES if n in leg_names and limited[nao.JOINT_INDEX[n]] != q[nao.JOINT_INDEX[n]])
+    cut = np.flatnonzero(limited[_LEG_INDEX] != q[_LEG_INDEX])
+    clamped = tuple(_LEG_NAMES[i] for i in cut)
     return LegsSolution(limited, left, right, clamped)
