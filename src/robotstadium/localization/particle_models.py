@@ -52,14 +52,18 @@ def odometry_delta(previous: Odometry, current: Odometry, max_step_m: float = ma
     return c * dx + s * dy, -s * dx + c * dy, float(wrap_rad(current.theta_rad - previous.theta_rad))
 
 
-def apply_motion(particles: np.ndarray, delta: tuple[float, float, float], noise: MotionNoise, rng: np.random.Generator) -> None:
-    """Move every particle by the odometry increment, in place, with noise."""
+def apply_motion(particles: np.ndarray, delta: tuple[float, float, float], noise: MotionNoise, rng: np.random.Generator,
+                 ticks: int = 1) -> None:
+    """Move every particle by the odometry increment of `ticks` ticks, in place, with noise.
+
+    The noise is a random walk, so `ticks` increments applied at once get the same variance as
+    one at a time (the per-tick floor counted `ticks` times)."""
     dx, dy, dth = delta
     n = len(particles)
     dist = math.hypot(dx, dy)
-    xy_std = math.sqrt(noise.xy_std_after_1m_m**2 * dist + noise.xy_std_per_tick_m**2)
+    xy_std = math.sqrt(noise.xy_std_after_1m_m**2 * dist + noise.xy_std_per_tick_m**2 * ticks)
     th_std = math.sqrt(noise.theta_std_after_1rad_rad**2 * abs(dth) + noise.theta_std_after_1m_rad**2 * dist
-                       + noise.theta_std_per_tick_rad**2)
+                       + noise.theta_std_per_tick_rad**2 * ticks)
     lx = dx + rng.normal(0.0, xy_std, n)
     ly = dy + rng.normal(0.0, xy_std, n)
     th = particles[:, 2]

@@ -69,6 +69,11 @@ class SelfLocatorConfig:
     valid_weight: float = 0.5
     #: lost: the short-term fit fell below this share of the long-term one (moved, or confused)
     lost_fit_ratio: float = 0.5
+    #: ticks of odometry gathered before the particles move, when no landmark comes sooner (a
+    #: frame with a post or a beacon, or a fall, always moves them first); in between, the pose is dead-reckoned
+    #: from the last estimate. Moving 300 particles 100 times a second was a third of a match's
+    #: player time, for increments of a millimetre.
+    motion_batch_ticks: int = 5
 
 
 DEFAULT_SELF_LOCATOR = SelfLocatorConfig()
@@ -100,11 +105,13 @@ class SelfLocator:
             mean = np.array([pose.x_m, pose.y_m, pose.theta_rad])
             self.particles = mean + self._rng.normal(0.0, 1.0, (n, 3)) * np.array([sxy, sxy, sth])
         self.weights = np.full(n, 1.0 / n)
-        self._odometry: Odometry | None = None
+        self._odometry: Odometry | None = None  # where the particles were last moved to
+        self._last_tick_odometry: Odometry | None = None
+        self._pending_ticks = 0
         self._fallen = "upright"
         self._w_slow = self._w_fast = None
         self._memory.clear()  # sightings from before a reset belong to another story
-        self._pose = self._estimate(recluster=True)
+        self._pose = self._estimated = self._estimate(recluster=True)
 
     @property
     def pose(self) -> RobotPose:
@@ -123,12 +130,24 @@ class SelfLocator:
                fallen: str = "upright") -> RobotPose:
         frames = (percepts,) if isinstance(percepts, Percepts) else tuple(percepts)
         cfg = self.config
+        fall_changed = (fallen == "upright") != (self._fallen == "upright")
+        informative = fallen == "upright" and any(f.posts or f.beacons for f in frames)
         if odometry is not None:
-            if self._odometry is not None:
-                delta = pm.odometry_delta(self._odometry, odometry, cfg.motion.max_step_m)
-                pm.apply_motion(self.particles, delta, cfg.motion, self._rng)
-            self._odometry = odometry
-        if (fallen == "upright") != (self._fallen == "upright"):
+            previous, self._last_tick_odometry = self._last_tick_odometry, odometry
+            self._pending_ticks += 1
+            if self._odometry is None:
+                self._odometry = odometry
+            elif previous is not None and math.hypot(odometry.x_m - previous.x_m,
+                                                     odometry.y_m - previous.y_m) > cfg.motion.max_step_m:
+                # the motion layer started counting again: the walk so far ends at the last tick
+                self._move_particles(previous)
+                self._odometry = odometry
+            elif not informative and not fall_changed and self._pending_ticks < cfg.motion_batch_ticks:
+                return self._dead_reckoned(odometry)
+            else:
+                self._move_particles(odometry)
+            self._pending_ticks = 0
+        if fall_changed:
             # falling, and getting up again, each turn the robot by an unknown amount
             self._spread(cfg.fall_xy_std_m, cfg.fall_theta_std_rad)
         self._fallen = fallen
@@ -138,7 +157,21 @@ class SelfLocator:
         if fits:
             self._after_measurements(float(np.exp(np.mean(np.log(fits)))), frames)
         # weights change only with measurements: between them the same particles form the cluster
-        self._pose = self._estimate(recluster=bool(fits))
+        self._pose = self._estimated = self._estimate(recluster=bool(fits))
+        return self._pose
+
+    def _move_particles(self, odometry: Odometry) -> None:
+        delta = pm.odometry_delta(self._odometry, odometry, self.config.motion.max_step_m)
+        pm.apply_motion(self.particles, delta, self.config.motion, self._rng, ticks=max(1, self._pending_ticks))
+        self._odometry = odometry
+
+    def _dead_reckoned(self, odometry: Odometry) -> RobotPose:
+        """The last estimate moved by the odometry gathered since (the particles wait)."""
+        dx, dy, dth = pm.odometry_delta(self._odometry, odometry, self.config.motion.max_step_m)
+        p = self._estimated
+        c, s = math.cos(p.theta_rad), math.sin(p.theta_rad)
+        self._pose = RobotPose(p.x_m + c * dx - s * dy, p.y_m + s * dx + c * dy, float(wrap_rad(p.theta_rad + dth)),
+                               p.std_xy_m, p.std_theta_rad, p.valid)
         return self._pose
 
     def _keep_on_carpet(self) -> None:
