@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import math
+import os
 import time
 from pathlib import Path
 from typing import Optional
@@ -128,6 +129,8 @@ def match(
     no_video: bool = typer.Option(False, "--no-video"),
     players_per_team: int = typer.Option(3, "--players-per-team", help="1..3 (with 2 or 3, player 1 keeps goal)"),
     camera_fps: float = typer.Option(15.0, "--camera-fps", help="frames per second per robot (1..30)"),
+    brain_processes: Optional[int] = typer.Option(
+        None, "--brain-processes", help="worker processes for the robots' software (default: one per spare core)"),
     json_out: bool = typer.Option(False, "--json"),
 ) -> None:
     """Two teams of three (cyan against magenta), refereed by the simulated GameController."""
@@ -137,6 +140,10 @@ def match(
         _fail(f"--players-per-team must be 1..3, got {players_per_team}")
     if not (math.isfinite(camera_fps) and 1.0 <= camera_fps <= 30.0):
         _fail(f"--camera-fps must be in [1, 30], got {camera_fps}")
+    if brain_processes is None:
+        brain_processes = min(2 * players_per_team - 1, max(0, (os.cpu_count() or 1) - 1))
+    if not 0 <= brain_processes <= 5:
+        _fail(f"--brain-processes must be 0..5, got {brain_processes}")
     from rich.console import Console
     from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
 
@@ -144,7 +151,7 @@ def match(
 
     out_dir = out or Path("runs") / ("match-" + time.strftime("%Y%m%d-%H%M%S"))
     cfg = MatchConfig(half_s=half_s, seed=seed, video=not no_video, out_dir=out_dir,
-                      players_per_team=players_per_team, camera_fps=camera_fps)
+                      players_per_team=players_per_team, camera_fps=camera_fps, brain_processes=brain_processes)
     total = 2 * half_s + 70.0  # two halves, and INITIAL, READY, SET before each
     try:
         with Progress(TextColumn("[bold]match"), BarColumn(), TextColumn("{task.fields[score]}  {task.completed:.0f} s sim"),

@@ -22,6 +22,7 @@ from robotstadium.experiments.referee import Referee, RefereeConfig
 from robotstadium.gamecontroller.constants import RETURN_HEADER
 from robotstadium.gamecontroller.sender import MatchSetup
 from robotstadium.gamecontroller.team_message import TEAM_MESSAGE_HEADER
+from robotstadium.experiments.brains import BrainPool
 from robotstadium.stadium.simulation import Placement, Simulation, StadiumConfig
 
 VIDEO_FPS = 5.0
@@ -38,6 +39,8 @@ class MatchConfig:
     #: None: the referee's defaults with this match's half length and team size (tests shorten
     #: READY and SET here; half_s and players_per_team above win over the ones in it)
     referee: RefereeConfig | None = None
+    #: worker processes that run some of the robots' software (0: all in this one)
+    brain_processes: int = 0
 
 
 def start_placements(players_per_team: int) -> list[Placement]:
@@ -97,8 +100,15 @@ def route_datagrams(sim: Simulation, referee: Referee, players_per_team: int, co
             counters["dropped"] += 1
 
 
+def make_team_player(config) -> "object":
+    """A robot's software from its description (module level: worker processes build them too)."""
+    from robotstadium.team_player import TeamPlayer
+
+    return TeamPlayer(config)
+
+
 def run_match(cfg: MatchConfig, on_tick: Callable[[float, list[int]], None] | None = None) -> dict:
-    from robotstadium.team_player import TeamPlayer, TeamPlayerConfig
+    from robotstadium.team_player import TeamPlayerConfig
 
     if not (math.isfinite(cfg.half_s) and 1.0 <= cfg.half_s <= 3600):
         raise ValueError(f"--half-s must be in [1, 3600], got {cfg.half_s}")
@@ -115,12 +125,13 @@ def run_match(cfg: MatchConfig, on_tick: Callable[[float, list[int]], None] | No
     setup = MatchSetup(players_per_team=cfg.players_per_team, goalkeepers=(keeper, keeper))
     referee_config = replace(cfg.referee or RefereeConfig(), half_s=cfg.half_s, players_per_team=cfg.players_per_team)
     referee = Referee(referee_config, setup)
-    players = [TeamPlayer(TeamPlayerConfig(team_number=setup.team_numbers[r // cfg.players_per_team],
-                                           player_number=r % cfg.players_per_team + 1,
-                                           team_index=r // cfg.players_per_team,
-                                           players_per_team=cfg.players_per_team,
-                                           start_pose=(placements[r].x_m, placements[r].y_m, placements[r].theta_rad)))
-               for r in range(n)]
+    descriptions = [TeamPlayerConfig(team_number=setup.team_numbers[r // cfg.players_per_team],
+                                     player_number=r % cfg.players_per_team + 1,
+                                     team_index=r // cfg.players_per_team,
+                                     players_per_team=cfg.players_per_team,
+                                     start_pose=(placements[r].x_m, placements[r].y_m, placements[r].theta_rad))
+                    for r in range(n)]
+    brains = BrainPool(make_team_player, descriptions, cfg.brain_processes)
     out = Path(cfg.out_dir) if cfg.out_dir else None
     events_file = writer = None
     if out:
@@ -138,7 +149,7 @@ def run_match(cfg: MatchConfig, on_tick: Callable[[float, list[int]], None] | No
     completed = False
     try:
         while not referee.finished:
-            commands = [p.step(f) for p, f in zip(players, frames)]
+            commands = brains.step(frames)
             frames = sim.step(commands)
             referee.tick(sim)
             route_datagrams(sim, referee, cfg.players_per_team, counters)
@@ -151,11 +162,12 @@ def run_match(cfg: MatchConfig, on_tick: Callable[[float, list[int]], None] | No
             written_events = len(referee.events)
             if writer is not None and sim.time_s + 1e-9 >= next_frame_s:
                 next_frame_s += 1.0 / VIDEO_FPS
-                writer.append_data(_frame(sim, referee, players))
+                writer.append_data(_frame(sim, referee))
             if on_tick:
                 on_tick(sim.time_s, referee.score)
         completed = True
     finally:
+        brains.close()
         if writer is not None:
             writer.close()
         if events_file:
@@ -163,6 +175,7 @@ def run_match(cfg: MatchConfig, on_tick: Callable[[float, list[int]], None] | No
         summary = _summary(referee, sim, wall0, n, completed, counters)
         summary["falls_by_state"] = dict(falls.by_state)
         summary["falls"] = falls.falls
+        summary["brain_processes"] = brains.worker_processes
         # the machine is shared: CPU time says what the match costs, wall time what it took
         summary["cpu_time_s"] = round(time.process_time() - cpu0, 2)
         summary["rtf_cpu"] = round(sim.time_s / summary["cpu_time_s"], 3) if summary["cpu_time_s"] > 0 else None
@@ -172,7 +185,7 @@ def run_match(cfg: MatchConfig, on_tick: Callable[[float, list[int]], None] | No
     return summary
 
 
-def _frame(sim, referee: Referee, players) -> "object":
+def _frame(sim, referee: Referee) -> "object":
     img = sim.render_overview(640, 480)
     state = ["INITIAL", "READY", "SET", "PLAYING", "FINISHED"][referee.state]
     half = "1st" if referee.first_half else "2nd"

@@ -22,6 +22,10 @@ from robotstadium.stadium.camera_render import RobotCameraRenderer
 from robotstadium.stadium.rendering import choose_backend
 from robotstadium.stadium.truth import RobotTruth, WorldTruth, quat_to_rpy, read_truth
 
+#: joint targets this far beyond the limits are rounding, not a bad command
+_LOWER_OK = nao.JOINT_LOWER_RAD - 1e-6
+_UPPER_OK = nao.JOINT_UPPER_RAD + 1e-6
+
 
 class PhysicsError(RuntimeError):
     """The physics became unstable (NaN or MuJoCo's bad-acceleration warning)."""
@@ -104,6 +108,9 @@ class Simulation:
         self._s_quat = [sid(f"r{r}_inertial") for r in range(self.robot_count)]
         self._s_joint = np.array([[sid(f"r{r}_{n}_sensor") for n in nao.JOINT_NAMES] for r in range(self.robot_count)])
         self._s_fsr = np.array([[sid(f"r{r}_{n}") for n in nao.FSR_NAMES] for r in range(self.robot_count)])
+        self._s_acc_idx = np.array([[a + i for i in range(3)] for a in self._s_acc])
+        self._s_gyro_idx = np.array([[a + i for i in range(3)] for a in self._s_gyro])
+        self._s_quat_idx = np.array([[a + i for i in range(4)] for a in self._s_quat])
         self._kp = np.array([m.actuator_gainprm[a, 0] for a in self._act.ravel()]).reshape(self._act.shape)
         self._kv = -np.array([m.actuator_biasprm[a, 2] for a in self._act.ravel()]).reshape(self._act.shape)
         self._foot_geoms = [mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_GEOM, f"r{r}_{s}Foot_sole")
@@ -168,7 +175,8 @@ class Simulation:
         self._inbox: list[list[bytes]] = [[] for _ in range(self.robot_count)]
         self.outbox: list[tuple[int, bytes]] = []
         self._warnings = int(d.warning[mujoco.mjtWarning.mjWARN_BADQACC].number)
-        return [self._frame(r, ()) for r in range(self.robot_count)]
+        idle = ActuatorCommand(np.zeros(nao.JOINT_COUNT), np.zeros(nao.JOINT_COUNT), ())
+        return self._frames([idle] * self.robot_count)
 
     def _apply_perturbation(self, seed: int) -> None:
         m = self.model
@@ -211,16 +219,23 @@ class Simulation:
         if len(commands) != self.robot_count:
             raise ValueError(f"{len(commands)} commands for {self.robot_count} robots")
         for r, c in enumerate(commands):
-            self._check_targets(r, c.joint_targets_rad)
-            s = c.stiffness
-            if s.shape != (nao.JOINT_COUNT,) or not np.all(np.isfinite(s)) or s.min() < 0 or s.max() > 1:
+            if c.joint_targets_rad.shape != (nao.JOINT_COUNT,) or c.stiffness.shape != (nao.JOINT_COUNT,):
+                self._check_targets(r, c.joint_targets_rad)
                 raise ValueError(f"robot {r}: stiffness must be {nao.JOINT_COUNT} values in [0, 1]")
             for cam in c.cameras:
                 if cam not in nao.CAMERA_NAMES:
                     raise ValueError(f"robot {r}: unknown camera {cam!r}")
-            self.outbox.extend((r, b) for b in c.send)
+            if c.send:
+                self.outbox.extend((r, b) for b in c.send)
         desired = np.stack([c.joint_targets_rad for c in commands])
         stiffness = np.stack([c.stiffness for c in commands])
+        # all robots checked at once; the robot and the value are named only when one is bad
+        if not (np.all(desired >= _LOWER_OK) and np.all(desired <= _UPPER_OK)):  # NaN fails both
+            for r in range(self.robot_count):
+                self._check_targets(r, desired[r])
+        if not (np.all(stiffness >= 0.0) and np.all(stiffness <= 1.0)):
+            r = int(np.flatnonzero(~((stiffness >= 0.0) & (stiffness <= 1.0)).all(axis=1))[0])
+            raise ValueError(f"robot {r}: stiffness must be {nao.JOINT_COUNT} values in [0, 1]")
         if not np.array_equal(stiffness, self._stiffness):
             self._stiffness = stiffness
             self._set_gains(stiffness)
@@ -241,7 +256,7 @@ class Simulation:
                 mujoco.mj_step(m, d)
         self.time_s += self.substeps * dt
         self._check_stable()
-        return [self._frame(r, commands[r].cameras) for r in range(self.robot_count)]
+        return self._frames(commands)
 
     def _check_stable(self) -> None:
         n = int(self.data.warning[mujoco.mjtWarning.mjWARN_BADQACC].number)
@@ -250,25 +265,33 @@ class Simulation:
             raise PhysicsError(f"physics became unstable at t = {self.time_s:.3f} s (NaN or bad acceleration)")
 
     # --- what the robot senses -----------------------------------------------------------------
-    def _frame(self, r: int, cameras: tuple[str, ...]) -> SensorFrame:
+    def _frames(self, commands: list[ActuatorCommand]) -> list[SensorFrame]:
+        """Every robot's sensor frame, the arrays read for all robots at once."""
         sd = self.data.sensordata
-        q = sd[self._s_joint[r]].copy()
-        acc = sd[self._s_acc[r]: self._s_acc[r] + 3] + self.rng.normal(0, self.config.accelerometer_noise_mps2, 3)
-        gyro = sd[self._s_gyro[r]: self._s_gyro[r] + 3] + self.rng.normal(0, self.config.gyro_noise_radps, 3)
-        roll, pitch, _ = quat_to_rpy(sd[self._s_quat[r]: self._s_quat[r] + 4])
-        acc = np.clip(acc, -nao.ACCELEROMETER_RANGE_MPS2, nao.ACCELEROMETER_RANGE_MPS2)
-        gyro = np.clip(gyro, -nao.GYRO_RANGE_RADPS, nao.GYRO_RANGE_RADPS)
-        fsr = np.clip(sd[self._s_fsr[r]], 0.0, nao.FSR_MAX_N)
-        images = {}
-        for k, cam in enumerate(nao.CAMERA_NAMES):
-            if cam in cameras and self.time_s + 1e-9 >= self._cam_due[r, k]:
-                images[cam] = CameraImage(cam, self.render_camera(r, cam), self.time_s, q)
-                # frames on a fixed 1/fps grid (10 ms ticks meet a 33.3 ms period unevenly; on
-                # average the camera keeps its rate), never a burst after the camera was off
-                period = 1.0 / self.config.camera_fps
-                self._cam_due[r, k] = max(self._cam_due[r, k] + period, self.time_s + period - self.config.control_timestep_s) - 1e-9
-        received, self._inbox[r] = tuple(self._inbox[r]), []
-        return SensorFrame(self.time_s, q, acc, gyro, float(roll), float(pitch), fsr, images, received)
+        n = self.robot_count
+        q_all = sd[self._s_joint]
+        acc_all = np.clip(sd[self._s_acc_idx] + self.rng.normal(0, self.config.accelerometer_noise_mps2, (n, 3)),
+                          -nao.ACCELEROMETER_RANGE_MPS2, nao.ACCELEROMETER_RANGE_MPS2)
+        gyro_all = np.clip(sd[self._s_gyro_idx] + self.rng.normal(0, self.config.gyro_noise_radps, (n, 3)),
+                           -nao.GYRO_RANGE_RADPS, nao.GYRO_RANGE_RADPS)
+        fsr_all = np.clip(sd[self._s_fsr], 0.0, nao.FSR_MAX_N)
+        quats = sd[self._s_quat_idx].tolist()
+        frames = []
+        for r in range(n):
+            q = q_all[r]
+            roll, pitch, _ = quat_to_rpy(quats[r])
+            images = {}
+            for k, cam in enumerate(nao.CAMERA_NAMES):
+                if cam in commands[r].cameras and self.time_s + 1e-9 >= self._cam_due[r, k]:
+                    images[cam] = CameraImage(cam, self.render_camera(r, cam), self.time_s, q)
+                    # frames on a fixed 1/fps grid (10 ms ticks meet a 33.3 ms period unevenly; on
+                    # average the camera keeps its rate), never a burst after the camera was off
+                    period = 1.0 / self.config.camera_fps
+                    self._cam_due[r, k] = max(self._cam_due[r, k] + period,
+                                              self.time_s + period - self.config.control_timestep_s) - 1e-9
+            received, self._inbox[r] = tuple(self._inbox[r]), []
+            frames.append(SensorFrame(self.time_s, q, acc_all[r], gyro_all[r], roll, pitch, fsr_all[r], images, received))
+        return frames
 
     def render_camera(self, robot: int, camera: str = "CameraTop", segmentation: bool = False) -> np.ndarray:
         """The robot's camera image (RGB uint8), or the per-pixel class (index into world.LABELS)."""
