@@ -29,17 +29,23 @@ import numpy as np
 from robotstadium.stadium.field_model import CAMERA_ONLY_GROUP, SPECTATOR_ONLY_GROUP
 
 
+def sized_renderer(model: mujoco.MjModel, height_px: int, width_px: int) -> mujoco.Renderer:
+    """A renderer whose offscreen buffer is exactly its image (the model's default is 1280x720,
+    and llvmpipe clears and resolves all of it for every image)."""
+    g = model.vis.global_
+    saved = (g.offwidth, g.offheight)
+    g.offwidth, g.offheight = width_px, height_px
+    try:
+        return mujoco.Renderer(model, height_px, width_px)
+    finally:
+        g.offwidth, g.offheight = saved
+
+
 class RobotCameraRenderer:
     def __init__(self, model: mujoco.MjModel, height_px: int, width_px: int, cull: bool = True):
         self.model = model
         self.cull = cull
-        g = model.vis.global_
-        saved = (g.offwidth, g.offheight)
-        g.offwidth, g.offheight = width_px, height_px
-        try:
-            self._renderer = mujoco.Renderer(model, height_px, width_px)
-        finally:
-            g.offwidth, g.offheight = saved
+        self._renderer = sized_renderer(model, height_px, width_px)
         self._renderer._scene.flags[mujoco.mjtRndFlag.mjRND_SKYBOX] = 0
         opt = mujoco.MjvOption()
         opt.sitegroup[:] = 0

@@ -18,7 +18,7 @@ import numpy as np
 from robotstadium import kinematics, nao
 from robotstadium.representations import ActuatorCommand, CameraImage, SensorFrame
 from robotstadium.stadium import world
-from robotstadium.stadium.camera_render import RobotCameraRenderer
+from robotstadium.stadium.camera_render import RobotCameraRenderer, sized_renderer
 from robotstadium.stadium.rendering import choose_backend
 from robotstadium.stadium.truth import RobotTruth, WorldTruth, quat_to_rpy, read_truth
 
@@ -312,7 +312,7 @@ class Simulation:
         choose_backend()
         key = (width_px, height_px)
         if key not in self._overview:
-            self._overview[key] = mujoco.Renderer(self.model, height_px, width_px)
+            self._overview[key] = sized_renderer(self.model, height_px, width_px)
         if camera is None:
             camera = mujoco.MjvCamera()
             camera.lookat[:] = (0, 0, 0)
