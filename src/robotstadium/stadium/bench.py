@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 import statistics
 import time
 
@@ -52,6 +53,25 @@ def render_ms(count: int = 100) -> float:
     return statistics.median(times)
 
 
+def _cpu_counters() -> list[int] | None:
+    """user, nice, system, idle, iowait, irq, softirq, steal (Linux's /proc/stat), or None."""
+    try:
+        with open("/proc/stat") as f:
+            return [int(v) for v in f.readline().split()[1:9]]
+    except (OSError, ValueError):
+        return None
+
+
+def steal_share(before: list[int] | None, after: list[int] | None) -> float | None:
+    """The share of CPU time the hypervisor gave to other machines meanwhile: on a shared virtual
+    machine the same code runs slower when this is high, so the figures say under what load."""
+    if before is None or after is None:
+        return None
+    delta = [a - b for a, b in zip(after, before)]
+    total = sum(delta)
+    return round(delta[7] / total, 3) if total > 0 else None
+
+
 def run_bench(sim_seconds: float = 4.0, progress=None) -> dict:
     parts = [
         ("raw_step_rtf", lambda: raw_step_rtf(sim_seconds)),
@@ -61,6 +81,7 @@ def run_bench(sim_seconds: float = 4.0, progress=None) -> dict:
         ("render_ms_160x120", render_ms),
     ]
     out: dict = {}
+    counters = _cpu_counters()
     for name, fn in parts:
         if progress:
             progress(name)
@@ -74,5 +95,7 @@ def run_bench(sim_seconds: float = 4.0, progress=None) -> dict:
     )
     out["robot_mass_kg"] = round(float(sum(sim.model.body_mass[b] for b in sim._robot_bodies[0])), 4)
     out["rtf_camera_share_of_raw"] = round(out["sim_rtf_1robot_camera"] / out["raw_step_rtf"], 3)
-    out["gl_backend"] = __import__("os").environ.get("MUJOCO_GL")
+    out["gl_backend"] = os.environ.get("MUJOCO_GL")
+    out["cpu_steal_share"] = steal_share(counters, _cpu_counters())
+    out["load_average_1min"] = round(os.getloadavg()[0], 2)
     return out
