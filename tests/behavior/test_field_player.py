@@ -206,3 +206,14 @@ def test_by_default_the_same_start_uses_a_forward_kick():
     run(world, behavior, lambda w, b: len(w.kicks) > 0, max_time_s=40.0)
     assert world.kicks and world.kicks[0].style == "forward" and world.kicks[0].hit
     _assert_kicks_toward_goal(world)
+
+
+def test_no_kick_at_a_ball_that_was_taken_away_while_positioning():
+    world = ToyWorld(RobotPose(-1.0, 0.0, 0.0), (0.5, 0.3))
+    behavior = FieldPlayerBehavior()
+    run(world, behavior, lambda w, b: b.state == "E6", max_time_s=60.0)
+    world.ball_hidden = True  # the referee's hand took it: no more sightings
+    world.ball_last_seen_s = world.time_s
+    run(world, behavior, lambda w, b: b.state != "E6", max_time_s=world.time_s + 15.0)
+    assert not world.kicks, "kicked at a ball nobody saw"
+    assert behavior.log[-1].event == "T8"

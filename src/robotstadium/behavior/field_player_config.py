@@ -60,6 +60,9 @@ class FieldPlayerConfig:
     kick_tolerance_scale: float = 1.0
     kick_heading_tolerance_rad: float = 7.0 * DEG  # 3 m away: 0.37 m off, inside the posts
     positioned_hold_s: float = 0.2  # inside the tolerances this long: T10
+    #: T10 also wants the ball seen this recently: a ball carried by odometry alone may have been
+    #: taken away (the paper's moved ball), and a kick at its old spot kicks the air
+    kick_sighting_within_s: float = 0.5
     #: off by default: in stadium trials both side kicks after a walk toppled the robot at the end
     #: of the kick (standing still they did not); the forward kick never did
     side_kick_enabled: bool = False

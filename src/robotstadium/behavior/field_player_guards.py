@@ -135,6 +135,11 @@ def leave_e6(s, m, c, field) -> Fired | None:
     lost = _lost(s, c)
     if lost or m.phase != "approach":
         return lost
+    # positioned on a remembered ball: wait to see it (or lose it: T8). Without the bottom camera
+    # a ball at the feet cannot be seen at all, and only the memory is left.
+    fresh_s = c.kick_sighting_within_s if m.bottom_camera_ok is not False else c.ball_lost_near_feet_s
+    if s.ball_age_s > fresh_s:
+        return None
     heading_error = kick_plan.positioned(s, m, c, field)
     if heading_error is None:
         return None

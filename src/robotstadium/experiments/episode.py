@@ -29,7 +29,10 @@ class EpisodeConfig:
     time_limit_s: float = 180.0
     move_ball_every_s: float | None = None
     push_every_s: float | None = None
-    push_force_n: tuple[float, float] = (25.0, 45.0)  # magnitude range of a random shove, 0.1 s long
+    #: magnitude range of a random shove, 0.1 s long, that *may* topple the robot: measured by
+    #: `motion-bench --sections pushes` (8 trials each), 10 N toppled 0/8, 15 N 2/8, 20 N 3/8,
+    #: 25 N 3/8, 30 N 7/8, 35 N 8/8
+    push_force_n: tuple[float, float] = (10.0, 30.0)
     attack: str = "yellow"
     video: bool = True
     out_dir: Path | None = None

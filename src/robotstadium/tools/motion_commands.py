@@ -2,7 +2,8 @@
 
 The bench is a list of sections, each a function (out_dir, seed, trials, log) -> dict of keys;
 their dicts are merged in order. The walk section is here; the keyframe section (kicks, get-ups,
-fall detection) comes from `tools.motion_bench_keyframes`. A new section is one more entry in
+fall detection) comes from `tools.motion_bench_keyframes`, how hard a push topples the robot from
+`tools.motion_bench_pushes`. A new section is one more entry in
 `BENCH_SECTIONS`.
 """
 
@@ -34,7 +35,13 @@ def _keyframe_section(out_dir: Path | None, seed: int, trials: int, log: Callabl
     return bench_keyframes(out_dir, seed, config, log=log)
 
 
-BENCH_SECTIONS: dict[str, Section] = {"walk": _walk_section, "keyframes": _keyframe_section}
+def _push_section(out_dir: Path | None, seed: int, trials: int, log: Callable[[str], None]) -> dict:
+    from robotstadium.tools.motion_bench_pushes import bench_pushes
+
+    return bench_pushes(seed, min(8, trials), log=log)
+
+
+BENCH_SECTIONS: dict[str, Section] = {"walk": _walk_section, "keyframes": _keyframe_section, "pushes": _push_section}
 
 
 def _clean(value):
