@@ -143,14 +143,20 @@ def run_match(cfg: MatchConfig, on_tick: Callable[[float, list[int]], None] | No
             writer = imageio.get_writer(out / "video.mp4", fps=VIDEO_FPS, codec="libx264", quality=6,
                                         macro_block_size=16, ffmpeg_log_level="error")
     counters = {"team_messages": 0, "team_bytes": 0, "returns": 0, "dropped": 0}
+    #: wall time by part of the tick: the robots' software, the stadium (physics and cameras),
+    #: the referee with the logs and the video
+    spent = {"players": 0.0, "stadium": 0.0, "referee_and_logs": 0.0}
     falls = FallCounter(n)
     written_events = 0
     next_frame_s = 0.0
     completed = False
     try:
         while not referee.finished:
+            t0 = time.perf_counter()
             commands = brains.step(frames)
+            t1 = time.perf_counter()
             frames = sim.step(commands)
+            t2 = time.perf_counter()
             referee.tick(sim)
             route_datagrams(sim, referee, cfg.players_per_team, counters)
             falls.update(sim, referee)
@@ -163,6 +169,9 @@ def run_match(cfg: MatchConfig, on_tick: Callable[[float, list[int]], None] | No
             if writer is not None and sim.time_s + 1e-9 >= next_frame_s:
                 next_frame_s += 1.0 / VIDEO_FPS
                 writer.append_data(_frame(sim, referee))
+            spent["players"] += t1 - t0
+            spent["stadium"] += t2 - t1
+            spent["referee_and_logs"] += time.perf_counter() - t2
             if on_tick:
                 on_tick(sim.time_s, referee.score)
         completed = True
@@ -176,6 +185,7 @@ def run_match(cfg: MatchConfig, on_tick: Callable[[float, list[int]], None] | No
         summary["falls_by_state"] = dict(falls.by_state)
         summary["falls"] = falls.falls
         summary["brain_processes"] = brains.worker_processes
+        summary["wall_time_by_part_s"] = {k: round(v, 1) for k, v in spent.items()}
         # the machine is shared: CPU time says what the match costs, wall time what it took
         summary["cpu_time_s"] = round(time.process_time() - cpu0, 2)
         summary["rtf_cpu"] = round(sim.time_s / summary["cpu_time_s"], 3) if summary["cpu_time_s"] > 0 else None
