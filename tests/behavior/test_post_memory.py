@@ -61,3 +61,25 @@ def test_old_posts_and_the_other_goal_are_forgotten():
     _see(memory, 1.0, [_post("left", 30.0)])
     _see(memory, 1.0 + DEFAULT_FIELD_PLAYER.post_memory_s + 1.0)
     assert posts_classification(memory) == "none"
+
+
+def test_two_sideless_posts_seen_one_after_the_other_are_told_apart():
+    # In the goal mouth each post is seen alone, neither its crossbar nor its foot in view.
+    memory = BehaviorMemory()
+    _see(memory, 1.0, [_post("unknown", 55.0)])
+    assert posts_classification(memory) == "none" and memory.sideless_post is not None
+    _see(memory, 2.0, [_post("unknown", 58.0)])  # the same post again: nothing learnt
+    assert posts_classification(memory) == "none"
+    _see(memory, 3.0, [_post("unknown", -30.0)], theta_rad=math.radians(40.0))  # turned left since
+    assert posts_classification(memory) == "both"
+    assert math.isclose(math.degrees(memory.posts["left"].bearing_rad), 58.0)
+    assert math.isclose(math.degrees(memory.posts["right"].bearing_rad), -30.0)
+    assert memory.sideless_post is None
+
+
+def test_sideless_posts_behind_the_robot_are_ordered_the_short_way_round():
+    memory = BehaviorMemory()
+    _see(memory, 1.0, [_post("unknown", 125.0)])
+    _see(memory, 2.0, [_post("unknown", -112.0)])  # 123 deg further left, through the back
+    assert math.isclose(math.degrees(memory.posts["left"].bearing_rad), -112.0)
+    assert math.isclose(math.degrees(memory.posts["right"].bearing_rad), 125.0)

@@ -44,6 +44,7 @@ def enter(state: str, event: str | None, s: Situation, m: BehaviorMemory, c: Fie
         if event in ("T11", "T13"):  # a kick or a get-up has just ended: settle before walking
             m.no_walk_until_s = s.time_s + c.settle_after_motion_s
         m.posts.clear()
+        m.sideless_post = None
         m.located, m.attempts = None, 0
         _start_sweep(s, m, c)
     elif state == "E2":

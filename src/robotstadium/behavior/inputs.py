@@ -34,7 +34,7 @@ class RememberedPost:
     joint configuration of the head, and E2 triangulates from the saved pair.
     """
 
-    side: PostSide
+    side: PostSide | Literal["unknown"]  # "unknown" only in BehaviorMemory.sideless_post
     colour: GoalColour
     bearing_rad: float  # robot frame, at the moment of the sighting
     distance_m: float | None

@@ -8,7 +8,7 @@ from the robot's own estimates only (percepts, world model, odometry).
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 from robotstadium.behavior.geometry import Point, carry_point, carry_pose, field_to_robot, robot_to_field
 from robotstadium.behavior.inputs import BehaviorInputs, RememberedPost
@@ -22,6 +22,9 @@ class BehaviorMemory:
     """What a behavior carries from tick to tick: the one mutable object, owned by the behavior."""
 
     posts: dict[str, RememberedPost] = field(default_factory=dict)
+    #: a post of the attacked goal whose side neither the crossbar nor a second post told: a robot
+    #: standing in the goal mouth sees each post alone, cut by the image's top and bottom
+    sideless_post: RememberedPost | None = None
     located: RobotPose | None = None  # E2's fix ...
     located_odometry: Odometry = field(default_factory=Odometry)  # ... and the odometry of then
     located_source: str = "none"  # "triangulation" | "world_model" | "none"
@@ -112,18 +115,36 @@ def _remember_posts(inputs: BehaviorInputs, memory: BehaviorMemory, config: Fiel
         labelled += [("right", unknown[0]), ("left", unknown[1])]
     elif len(unknown) == 1 and len(memory.posts) == 1:
         known_side, known = next(iter(memory.posts.items()))
-        known_now = known.bearing_rad + known.odometry.theta_rad - odometry.theta_rad
-        gap = unknown[0].bearing_rad - known_now
+        gap = math.remainder(unknown[0].bearing_rad - _bearing_now(known, odometry), 2 * math.pi)
         if abs(gap) > config.min_post_separation_rad:
             side = "left" if gap > 0 else "right"
             if side != known_side:
                 labelled.append((side, unknown[0]))
+    elif len(unknown) == 1 and not memory.posts:
+        # Two sideless posts seen one after the other: the one more to the left is left.
+        earlier = memory.sideless_post
+        if earlier is not None and now - earlier.time_s <= config.post_memory_s:
+            gap = math.remainder(unknown[0].bearing_rad - _bearing_now(earlier, odometry), 2 * math.pi)
+            if abs(gap) > config.min_post_separation_rad:
+                side, other = ("left", "right") if gap > 0 else ("right", "left")
+                labelled.append((side, unknown[0]))
+                memory.posts[other] = replace(earlier, side=other)
+                memory.sideless_post = None
+        if not labelled:  # the first of the two, or the same one again: keep the latest sighting
+            p = unknown[0]
+            memory.sideless_post = RememberedPost("unknown", p.colour, p.bearing_rad, p.distance_m, p.head_yaw_rad,
+                                                  p.head_pitch_rad, odometry, now)
     for goal in inputs.percepts.goals:  # both posts in one image: perception has told them apart
         if goal.colour == inputs.attack_colour:
             labelled += [("left", goal.left), ("right", goal.right)]
     for side, p in labelled:
         memory.posts[side] = RememberedPost(side, p.colour, p.bearing_rad, p.distance_m, p.head_yaw_rad,
                                             p.head_pitch_rad, odometry, now)
+
+
+def _bearing_now(post: RememberedPost, odometry: Odometry) -> float:
+    """A remembered post's bearing carried to now by the odometry's turn (the robot turns in place)."""
+    return post.bearing_rad + post.odometry.theta_rad - odometry.theta_rad
 
 
 def _own_pose(inputs: BehaviorInputs, memory: BehaviorMemory) -> RobotPose | None:
