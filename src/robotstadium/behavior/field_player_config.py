@@ -39,7 +39,11 @@ class FieldPlayerConfig:
     localize_timeout_s: float = 1.0  # then go on with the world model's pose, however poor
     # --- ball (E3, E4, E5, E6) -------------------------------------------------------------
     ball_close_m: float = 0.35  # E4: T7 below, T6 above
-    ball_at_feet_m: float = 0.35  # E5: T9 below
+    ball_at_feet_m: float = 0.35  # E5: T9 below ...
+    #: ... with the ball in front, within this bearing: a ball passed on the way round it (a
+    #: detour from the goal side) is beside or behind the robot, not at its feet, and E6 took
+    #: 10-17 s of side steps from there
+    ball_at_feet_bearing_rad: float = 60.0 * DEG
     ball_lost_s: float = 3.0  # no sighting for this long: T8 *(choice)*
     ball_carry_s: float = 1.0  # a sighting this recent, carried by odometry, is the ball's position
     replan_distance_m: float = 0.15  # the ball moved this far from the plan: replan

@@ -126,7 +126,8 @@ def leave_e5(s, m, c, field) -> Fired | None:
     lost = _lost(s, c)
     if lost:
         return lost
-    if math.hypot(*s.ball_rel) < c.ball_at_feet_m:
+    bx, by = s.ball_rel
+    if math.hypot(bx, by) < c.ball_at_feet_m and abs(math.atan2(by, bx)) < c.ball_at_feet_bearing_rad:
         return "T9", ball_cause(s)
     return None
 
