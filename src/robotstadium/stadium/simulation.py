@@ -219,8 +219,9 @@ class Simulation:
         if len(commands) != self.robot_count:
             raise ValueError(f"{len(commands)} commands for {self.robot_count} robots")
         for r, c in enumerate(commands):
-            if c.joint_targets_rad.shape != (nao.JOINT_COUNT,) or c.stiffness.shape != (nao.JOINT_COUNT,):
-                self._check_targets(r, c.joint_targets_rad)
+            if c.joint_targets_rad.shape != (nao.JOINT_COUNT,):
+                self._check_targets(r, c.joint_targets_rad)  # names the bad shape
+            if c.stiffness.shape != (nao.JOINT_COUNT,):
                 raise ValueError(f"robot {r}: stiffness must be {nao.JOINT_COUNT} values in [0, 1]")
             for cam in c.cameras:
                 if cam not in nao.CAMERA_NAMES:
