@@ -2,12 +2,15 @@
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 import pytest
 
 from robotstadium import nao
 from robotstadium.tools.motion_bench_falls import FallTrialConfig, fall_trial
-from robotstadium.motion.get_up import GetUpConfig, com_ahead_of_feet_m, motion_for
+from robotstadium.motion.get_up import GetUp, GetUpConfig, com_ahead_of_feet_m, motion_for
+from robotstadium.tools.motion_bench_getups import get_up_after_push
 from robotstadium.motion.poses import STAND_POSE_RAD
 from robotstadium.representations import SensorFrame
 from robotstadium.stadium.simulation import Simulation, StadiumConfig
@@ -63,3 +66,49 @@ def test_a_robot_pushed_onto_its_back_rolls_onto_its_front_and_stands_up(sim):
     assert trial.fell_side == "back" and trial.detected_as == "fallen_back"
     assert trial.stood_up, trial
     assert trial.attempts == 2  # the roll, then the get-up from the front
+
+
+def _lying_frame(time_s: float, pitch_rad: float) -> SensorFrame:
+    return SensorFrame(time_s, STAND_POSE_RAD.copy(), np.array([0.0, 0.0, 9.81]), np.zeros(3), 0.0, pitch_rad,
+                       np.zeros(len(nao.FSR_NAMES)))
+
+
+def _play(get_up: GetUp, t: float, seconds: float, state: str, pitch_rad: float) -> float:
+    for _ in range(int(round(seconds / 0.01))):
+        get_up.step(_lying_frame(t, pitch_rad), state)
+        t += 0.01
+    return t
+
+
+def test_a_rise_from_the_front_that_tips_over_backwards_rolls_over_at_once():
+    get_up = GetUp()
+    get_up.start(_lying_frame(0.0, 1.5), "fallen_front")
+    t = _play(get_up, 0.0, 0.5, "fallen_front", 1.5)
+    assert get_up.motion_name == "get_up_front" and get_up.attempts == 1
+    t = _play(get_up, t, get_up.config.tipped_back_s - 0.05, "fallen_back", -1.5)
+    assert get_up.motion_name == "get_up_front"  # a moment on the back is not yet a tip-over
+    _play(get_up, t, 0.1, "fallen_back", -1.5)
+    assert get_up.motion_name == "roll_over_back" and get_up.attempts == 2
+
+
+def test_a_roll_that_leaves_the_robot_on_its_back_is_tried_over_the_other_shoulder():
+    get_up = GetUp()
+    get_up.start(_lying_frame(0.0, -1.5), "fallen_back")
+    t = _play(get_up, 0.0, 0.5, "fallen_back", -1.5)
+    first = get_up._player.motion
+    assert get_up.motion_name == "roll_over_back" and get_up.attempts == 1
+    while get_up.attempts == 1 and t < 10.0:  # the roll plays and ends: still on the back
+        t = _play(get_up, t, 0.1, "fallen_back", -1.5)
+    second = get_up._player.motion
+    assert get_up.motion_name == "roll_over_back" and get_up.attempts == 2
+    assert second.name.endswith("_mirrored") and not first.name.endswith("_mirrored")
+    # mirrored: the right arm does what the left did
+    left, right = nao.JOINT_INDEX["LShoulderRoll"], nao.JOINT_INDEX["RShoulderRoll"]
+    assert first.keyframes[0].angles_rad[right] == pytest.approx(math.radians(-76.0))
+    assert second.keyframes[0].angles_rad[left] == pytest.approx(math.radians(76.0))
+
+
+def test_a_robot_shoved_sideways_lands_on_a_flank_and_stands_up_again(sim):
+    trial = get_up_after_push(sim, 1, math.radians(-63.0), walking=False, limit_s=20.0)
+    assert trial.fell and trial.stood_up, trial
+    assert trial.requests == 1

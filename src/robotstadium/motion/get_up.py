@@ -44,6 +44,9 @@ class GetUpConfig:
     settle_s: float = 0.3  # lie still this long before starting (the bounce after the impact)
     upright_wait_s: float = 0.6  # after the motion, time for the detector to confirm "upright"
     roll_settle_s: float = 0.4  # after a roll, time to come to rest before the get-up starts
+    #: a rise from the front that leaves the robot lying on its back this long is given up for a
+    #: roll at once (it used to play its last seconds of keyframes on the back, then wait)
+    tipped_back_s: float = 0.3
     flank_up_y: float = 0.7  # lying on a flank: "up" this close to the torso's y axis
     # Balance while rising on the feet: the keyframes put the centre of mass over the feet for the
     # nominal robot, but a robot that landed a little differently rises a little off; the ankles
@@ -59,6 +62,11 @@ class GetUpConfig:
 @lru_cache(maxsize=None)
 def _motion(name: str) -> KeyframeMotion:
     return load_motion(name)
+
+
+@lru_cache(maxsize=None)
+def _mirrored(name: str) -> KeyframeMotion:
+    return _motion(name).mirrored(name + "_mirrored")
 
 
 def motion_for(fall_state: FallState, config: GetUpConfig = GetUpConfig()) -> str:
@@ -82,9 +90,11 @@ class GetUp:
         self._player: KeyframePlayer | None = None
         self._wait_until_s = 0.0
         self._motion_over_s: float | None = None
+        self._back_since_s: float | None = None  # a rise from the front found lying on the back
+        self._rolls_failed = 0  # rolls from the back begun in this get-up (each but the last failed)
 
     def start(self, frame: SensorFrame, fall_state: FallState) -> None:
-        self.attempts = 0
+        self.attempts = self._rolls_failed = 0
         self.finished = self.succeeded = False
         self._player = None
         self._motion_over_s = None
@@ -104,8 +114,15 @@ class GetUp:
             # Left on a flank by a roll (the detector calls it face down): the front get-up from
             # there throws the robot onto its back, so finish the roll first.
             self.motion_name = "roll_over_back"
-        self._player = KeyframePlayer(_motion(self.motion_name), frame)
-        self._motion_over_s = None
+        motion = _motion(self.motion_name)
+        if self.motion_name == "roll_over_back":
+            # A roll that left the robot on its back again is tried the other way round next:
+            # over one shoulder it may be blocked by how the robot lies, over the other not.
+            if self._rolls_failed % 2 == 1:
+                motion = _mirrored(self.motion_name)
+            self._rolls_failed += 1
+        self._player = KeyframePlayer(motion, frame)
+        self._motion_over_s = self._back_since_s = None
         self.attempts += 1
 
     def step(self, frame: SensorFrame, fall_state: FallState) -> ActuatorCommand:
@@ -120,6 +137,10 @@ class GetUp:
             self._begin(frame, self._side if self._side != "falling" else "fallen_back")
         assert self._player is not None
         if not self._player.done(frame.time_s):
+            if self._tipped_back(frame, fall_state) and self.attempts < self.config.max_attempts:
+                # The rise from the front has tipped over backwards: the rest of its keyframes
+                # would be played lying on the back, for nothing. Roll over at once.
+                self._begin(frame, "fallen_back")
             return self._balanced(frame, self._player.step(frame))
         # The motion is over: confirm the result with the detector before deciding.
         if self._motion_over_s is None:
@@ -144,6 +165,15 @@ class GetUp:
                 self._begin(frame, "fallen_front" if frame.inertial_pitch_rad > 0 else "fallen_back")
                 return self._player.step(frame)
         return self._balanced(frame, self._player.step(frame))
+
+    def _tipped_back(self, frame: SensorFrame, fall_state: FallState) -> bool:
+        """A get-up from the front that has the robot lying on its back for `tipped_back_s`."""
+        if self.motion_name != "get_up_front" or fall_state != "fallen_back":
+            self._back_since_s = None
+            return False
+        if self._back_since_s is None:
+            self._back_since_s = frame.time_s
+        return frame.time_s - self._back_since_s >= self.config.tipped_back_s
 
     def _balanced(self, frame: SensorFrame, command: ActuatorCommand) -> ActuatorCommand:
         """The command with the ankle pitch corrected while the robot rises on its feet."""

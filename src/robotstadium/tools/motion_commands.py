@@ -3,7 +3,7 @@
 The bench is a list of sections, each a function (out_dir, seed, trials, log) -> dict of keys;
 their dicts are merged in order. The walk section is here; the keyframe section (kicks, get-ups,
 fall detection) comes from `tools.motion_bench_keyframes`, how hard a push topples the robot from
-`tools.motion_bench_pushes`. A new section is one more entry in
+`tools.motion_bench_pushes`, get-ups after shoves from any side from `tools.motion_bench_getups`. A new section is one more entry in
 `BENCH_SECTIONS`.
 """
 
@@ -41,7 +41,14 @@ def _push_section(out_dir: Path | None, seed: int, trials: int, log: Callable[[s
     return bench_pushes(seed, min(8, trials), log=log)
 
 
-BENCH_SECTIONS: dict[str, Section] = {"walk": _walk_section, "keyframes": _keyframe_section, "pushes": _push_section}
+def _getup_section(out_dir: Path | None, seed: int, trials: int, log: Callable[[str], None]) -> dict:
+    from robotstadium.tools.motion_bench_getups import bench_getups
+
+    return bench_getups(seed, min(12, trials), log=log)
+
+
+BENCH_SECTIONS: dict[str, Section] = {"walk": _walk_section, "keyframes": _keyframe_section, "pushes": _push_section,
+                                      "getups": _getup_section}
 
 
 def _clean(value):

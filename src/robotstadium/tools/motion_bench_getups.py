@@ -1,0 +1,96 @@
+"""Getting up after a shove from any direction: the `getups` section of `robotstadium motion-bench`.
+
+The keyframe section measures get-ups after falls straight forwards or backwards from a standing
+start. In play the robot is shoved from any side, often while walking, and lands on a flank, with
+its arms and legs anywhere. Here a robot standing or walking (every other trial) gets a shove in
+a seeded direction hard enough to topple it, and the motion engine is asked to get up the way
+the field player's E8 asks: a `get_up` request once it lies, a fresh one when the last has ended
+with the robot still down or has run for the behavior's get-up timeout. Judged from ground truth:
+standing on its feet, and how long it took from the shove.
+"""
+
+from __future__ import annotations
+
+import math
+import statistics
+from dataclasses import dataclass
+from typing import Callable
+
+import numpy as np
+
+from robotstadium.behavior.field_player_config import DEFAULT_FIELD_PLAYER
+from robotstadium.motion.engine import MotionEngine
+from robotstadium.representations import MotionRequest
+from robotstadium.stadium.simulation import Placement, Simulation, StadiumConfig
+
+PUSH_FORCE_N = 40.0  # the pushes section: 35 N toppled 8 of 8
+PUSH_DURATION_S = 0.1
+
+
+@dataclass(frozen=True)
+class GetUpTrial:
+    seed: int
+    angle_deg: float
+    walking: bool
+    fell: bool
+    stood_up: bool
+    requests: int  # get_up requests the behavior's E8 would have sent
+    time_to_stand_s: float  # from the shove to standing again (inf: not within the time limit)
+
+
+def get_up_after_push(sim: Simulation, seed: int, angle_rad: float, walking: bool, before_s: float = 2.0,
+                      limit_s: float = 60.0, get_up_timeout_s: float = DEFAULT_FIELD_PLAYER.get_up_timeout_s) -> GetUpTrial:
+    frames = sim.reset(seed, [Placement(-1.0, 0.0, 0.0)])
+    engine = MotionEngine()
+    engine.reset(frames[0])
+    dt = sim.config.control_timestep_s
+    request = MotionRequest(kind="walk", vx_mps=0.2, request_id=1) if walking else MotionRequest(request_id=1)
+    pushed_s, asked_s, requests, fell, stood_s = None, None, 0, False, None
+    while frames[0].time_s < before_s + limit_s:
+        t = frames[0].time_s
+        if pushed_s is None and t >= before_s:
+            sim.push(0, (PUSH_FORCE_N * math.cos(angle_rad), PUSH_FORCE_N * math.sin(angle_rad), 0.0), PUSH_DURATION_S)
+            pushed_s = t
+        command, status = engine.step(frames[0], request)
+        frames = sim.step([command])
+        lying = status.fallen in ("fallen_front", "fallen_back")
+        fell = fell or lying
+        if fell and request.kind != "get_up" and lying:
+            requests, asked_s = requests + 1, t
+            request = MotionRequest(kind="get_up", request_id=request.request_id + 1)
+        elif request.kind == "get_up":
+            ended = status.request_id == request.request_id and status.done
+            if ended and status.fallen == "upright":
+                truth = sim.truth().robots[0]
+                if truth.upright and not truth.body_on_ground:
+                    stood_s = t + dt
+                    break
+            if lying and (ended or t - asked_s > get_up_timeout_s):  # as field_player_guards.fallen_cause
+                requests, asked_s = requests + 1, t  # E8 -> T12 -> E8: ask again
+                request = MotionRequest(kind="get_up", request_id=request.request_id + 1)
+        if pushed_s is not None and not fell and t - pushed_s > 3.0:
+            break  # it did not topple
+    took = (stood_s - pushed_s) if (stood_s is not None and pushed_s is not None) else math.inf
+    return GetUpTrial(seed, round(math.degrees(angle_rad), 1), walking, fell, stood_s is not None, requests, took)
+
+
+def bench_getups(seed: int, trials: int, log: Callable[[str], None] = lambda s: None) -> dict:
+    sim = Simulation(StadiumConfig())
+    rng = np.random.default_rng([seed, 31])
+    results = []
+    for k in range(trials):
+        trial = get_up_after_push(sim, seed * 1000 + k, float(rng.uniform(-math.pi, math.pi)), walking=k % 2 == 0)
+        results.append(trial)
+        log(f"get-up #{k}: shove at {trial.angle_deg:.0f} deg ({'walking' if trial.walking else 'standing'}): "
+            + (f"stood after {trial.time_to_stand_s:.1f} s, {trial.requests} request(s)" if trial.stood_up
+               else ("did not fall" if not trial.fell else "still down after the time limit")))
+    fallen = [t for t in results if t.fell]
+    times = sorted(t.time_to_stand_s for t in fallen)
+    return {
+        "getup_trials": trials,
+        "getup_fell": len(fallen),
+        "getup_stood_share": round(sum(t.stood_up for t in fallen) / len(fallen), 3) if fallen else None,
+        "getup_time_s_median": round(statistics.median(times), 2) if times else None,
+        "getup_time_s_p90": round(times[min(len(times) - 1, int(math.ceil(0.9 * len(times))) - 1)], 2) if times else None,
+        "getup_requests_mean": round(statistics.mean(t.requests for t in fallen), 2) if fallen else None,
+    }
