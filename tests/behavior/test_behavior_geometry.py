@@ -95,4 +95,4 @@ def test_config_thresholds_are_consistent():
     for foot in ("left", "right"):  # the motion's kick spots lie 0.15-0.2 m ahead, clear of the body
         for style in ("forward", "side"):
             g = kick_geometry(foot, style)
-            assert 0.14 <= g.ball_x_m <= 0.2 and g.ball_x_m - g.tolerance_m >= 0.12
+            assert 0.14 <= g.ball_x_m <= 0.2 and g.ball_x_m - g.tolerance_x_m >= 0.12

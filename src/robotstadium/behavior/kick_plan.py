@@ -70,12 +70,12 @@ def heading_error_rad(s: Situation, m: BehaviorMemory, c: FieldPlayerConfig, fie
 
 
 def tolerance_error(s: Situation, m: BehaviorMemory, c: FieldPlayerConfig, field: FieldConfig) -> float:
-    """The worst of the three kick-stance errors, each in units of its tolerance (< 1: inside)."""
+    """The worst kick-stance error (ball along x, along y, heading), each in units of its tolerance (< 1: inside)."""
     if s.ball_rel is None:
         return math.inf
-    target = ball_target(m, c)
-    tolerance_m = _geometry(m).tolerance_m * c.kick_tolerance_scale
-    return max(math.dist(s.ball_rel, target) / tolerance_m,
+    target, g = ball_target(m, c), _geometry(m)
+    return max(abs(s.ball_rel[0] - target[0]) / (g.tolerance_x_m * c.kick_tolerance_scale),
+               abs(s.ball_rel[1] - target[1]) / (g.tolerance_y_m * c.kick_tolerance_scale),
                abs(heading_error_rad(s, m, c, field)) / c.kick_heading_tolerance_rad)
 
 

@@ -30,13 +30,18 @@ class KickGeometry:
     ball_x_m: float
     ball_y_m: float
     direction_rad: float  # the ball's direction of travel in the robot frame
-    tolerance_m: float  # how far from the spot the ball may be (x or y) and the kick still works: measured
+    tolerance_x_m: float  # how far from the spot the ball may lie, along x and along y, and
+    tolerance_y_m: float  # the kick still works: measured (below)
 
 
-#: right-foot kicks; the left ones mirror y and the direction
+#: right-foot kicks; the left ones mirror y and the direction. The forward kick's box is measured
+#: with the ball placed on a grid before a standing robot (seed 0, 2026-12-12): from x 0.125 to
+#: 0.175 m and y -0.052 to -0.008 m every kick went 3.2-3.75 m within 4.7 deg of straight; at
+#: y -0.08 it went 18-24 deg to the right, at y +0.02 30-35 deg to the left, at x 0.21 hardly at
+#: all. The side kick's spot was only ever tried within a centimetre.
 RIGHT_KICK_GEOMETRY: dict[KickStyle, KickGeometry] = {
-    "forward": KickGeometry(ball_x_m=0.15, ball_y_m=-0.04, direction_rad=0.0, tolerance_m=0.02),
-    "side": KickGeometry(ball_x_m=0.16, ball_y_m=0.03, direction_rad=1.5708, tolerance_m=0.02),
+    "forward": KickGeometry(ball_x_m=0.15, ball_y_m=-0.03, direction_rad=0.0, tolerance_x_m=0.025, tolerance_y_m=0.022),
+    "side": KickGeometry(ball_x_m=0.16, ball_y_m=0.03, direction_rad=1.5708, tolerance_x_m=0.02, tolerance_y_m=0.02),
 }
 
 
@@ -60,4 +65,4 @@ def kick_geometry(foot: KickFoot, style: KickStyle = "forward") -> KickGeometry:
     g = RIGHT_KICK_GEOMETRY[style]
     if foot == "right":
         return g
-    return KickGeometry(g.ball_x_m, -g.ball_y_m, -g.direction_rad, g.tolerance_m)
+    return KickGeometry(g.ball_x_m, -g.ball_y_m, -g.direction_rad, g.tolerance_x_m, g.tolerance_y_m)
