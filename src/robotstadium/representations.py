@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
-from typing import Literal, Mapping
+from typing import Any, Literal, Mapping
 
 import numpy as np
 
@@ -149,6 +149,10 @@ class Percepts:
     head_yaw_rad: float = 0.0
     head_pitch_rad: float = 0.0
     goals: tuple[GoalPercept, ...] = ()  # goals whose two posts are both in this image
+    #: the camera's pose in the robot frame when the image was taken (a
+    #: localization.camera_geometry.CameraPose), so the behavior can ask what should have been
+    #: in view; None when the provider does not know it
+    view: Any = field(default=None, compare=False, repr=False)
 
 
 # --- world model -------------------------------------------------------------------------------

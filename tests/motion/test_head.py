@@ -73,6 +73,16 @@ def test_sweep_visits_every_position_then_changes_elevation_by_30_degrees():
     assert math.degrees(second_pass[0][0]) == pytest.approx(119.5)  # comes back from the same end
 
 
+@pytest.mark.parametrize("base_deg, second_deg", [(15.0, 29.5), (25.0, -5.0)])
+def test_the_second_pass_looks_as_far_down_as_the_neck_goes_or_else_up(base_deg, second_deg):
+    # 15 deg + 30 is past the neck's 29.5 deg: still 14.5 deg further down, a real change of
+    # view. From 25 deg only 4.5 deg would be left, so the second pass looks 30 deg up instead.
+    head, neck = HeadController(), _Neck(yaw_rad=math.radians(-100))
+    out = _run(head, neck, HeadRequest(kind="sweep", pitch_rad=math.radians(base_deg)), 8.0)
+    second_pass = [o for o in out if 7 <= o[2] < 14]
+    assert second_pass and math.degrees(second_pass[0][1]) == pytest.approx(second_deg, abs=0.1)
+
+
 def test_each_sweep_step_is_held_long_enough_for_a_camera_frame():
     config = HeadConfig()
     head, neck = HeadController(config), _Neck()

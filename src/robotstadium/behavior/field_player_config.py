@@ -10,6 +10,7 @@ import math
 from dataclasses import dataclass, field
 
 from robotstadium import nao
+from robotstadium.field import DEFAULT_FIELD
 from robotstadium.behavior.walk_control import WalkControlConfig
 
 DEG = math.pi / 180.0
@@ -27,10 +28,11 @@ class FieldPlayerConfig:
     #: two posts of unknown side this far apart in bearing are told apart by their order
     min_post_separation_rad: float = 4.0 * DEG
     turn_timeout_s: float = 8.0
-    # The motion's sweep adds the paper's 30 deg of elevation on every second pass by itself.
-    # Pitch 0 sees 1.6 m to the horizon, the second pass (29.5 deg, the neck's limit) 0.5-2.6 m; a
-    # higher first pitch would make the motion's second pass look up instead of down.
-    ball_sweep_pitch_rad: float = 0.0
+    # The motion's sweep adds the paper's 30 deg of elevation on every second pass by itself, as
+    # far as the neck goes (29.5 deg down: 0.5-2.6 m). The first pass looks 15 deg down: 0.7 m to
+    # the horizon. Level (pitch 0) it saw only beyond 1.6 m, and a ball put down near the robot,
+    # the one it can reach soonest, waited for the second pass *(choice)*.
+    ball_sweep_pitch_rad: float = 15.0 * DEG
     #: E3: after this many failed passes (both elevations) turn in place, looking at the feet
     ball_passes_before_turn: int = 2
     ball_search_turn_rad: float = 180.0 * DEG  # *(choice)*: a pass covers about +-140 deg
@@ -45,6 +47,16 @@ class FieldPlayerConfig:
     #: 10-17 s of side steps from there
     ball_at_feet_bearing_rad: float = 60.0 * DEG
     ball_lost_s: float = 3.0  # no sighting for this long: T8 *(choice)*
+    #: a ball absent this long from every image that should have shown it is lost (T8): it was
+    #: taken away. Only within these distances and this far inside the image *(choice)*
+    ball_missed_lost_s: float = 0.6
+    ball_missed_min_m: float = 0.1
+    ball_missed_max_m: float = 3.0
+    ball_missed_margin_px: float = 10.0
+    #: beyond this bearing the body may hide the ball: seed 100042 lost a ball 0.35 m beside it,
+    #: seen past its shoulder, six times over (T8, search, E6 again)
+    ball_missed_max_bearing_rad: float = 60.0 * DEG
+    ball_radius_m: float = DEFAULT_FIELD.ball.radius_m  # the ball's centre is this high
     ball_carry_s: float = 1.0  # a sighting this recent, carried by odometry, is the ball's position
     replan_distance_m: float = 0.15  # the ball moved this far from the plan: replan
     replan_arrived_m: float = 0.05  # the plan's end reached without T9: replan from the ball now

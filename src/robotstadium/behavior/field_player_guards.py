@@ -118,6 +118,8 @@ def leave_e4(s, m, c, field) -> Fired | None:
 def _lost(s: Situation, c: FieldPlayerConfig) -> Fired | None:
     if s.ball_rel is None:
         return "T8", ball_cause(s)
+    if s.ball_missed_s > c.ball_missed_lost_s:
+        return "T8", {**ball_cause(s), "missed_in_view_s": round(s.ball_missed_s, 3)}
     near = math.hypot(*s.ball_rel) < c.ball_near_feet_m
     return ("T8", ball_cause(s)) if s.ball_age_s > (c.ball_lost_near_feet_s if near else c.ball_lost_s) else None
 

@@ -13,6 +13,7 @@ from dataclasses import dataclass, field, replace
 from robotstadium.behavior.geometry import Point, carry_point, carry_pose, field_to_robot, robot_to_field
 from robotstadium.behavior.inputs import BehaviorInputs, RememberedPost
 from robotstadium.behavior.field_player_config import FieldPlayerConfig
+from robotstadium.localization.camera_geometry import in_image, point_to_pixel
 from robotstadium.representations import (BallPercept, GoalPostPercept, HeadRequest, MotionStatus, Odometry,
                                           RobotPose)
 
@@ -32,6 +33,8 @@ class BehaviorMemory:
     ball_seen_s: float = -math.inf
     ball_seen_rel: Point | None = None
     ball_seen_odometry: Odometry = field(default_factory=Odometry)
+    #: since when the ball has been missing from images it should have been in (None: not missed)
+    ball_missed_since_s: float | None = None
     last_head: HeadRequest = field(default_factory=HeadRequest)
     #: does the player deliver the bottom camera when asked? None until known
     bottom_camera_ok: bool | None = None
@@ -83,6 +86,8 @@ class Situation:
     ball_rel: Point | None  # robot frame
     ball_field: Point | None
     ball_age_s: float  # since the ball was last seen, inf if never
+    #: how long the ball has been absent from every image that should have shown it (0: not missed)
+    ball_missed_s: float
     ball_velocity_mps: tuple[float, float]  # field frame, from the ball filter; (0, 0) without one
     ball_percept: BallPercept | None  # seen in this tick's frame
     ball_camera: str | None
@@ -147,6 +152,34 @@ def _bearing_now(post: RememberedPost, odometry: Odometry) -> float:
     return post.bearing_rad + post.odometry.theta_rad - odometry.theta_rad
 
 
+def should_show_ball(view, ball_rel: Point, config: FieldPlayerConfig) -> bool:
+    """Would an image taken with this camera pose show a ball lying at ball_rel? Well inside
+    the image (not cut by its edge), near enough to be detected for sure, and in front: beside
+    or behind the robot its own shoulder and arm hide a near ball from a head turned to it."""
+    distance = math.hypot(*ball_rel)
+    if not config.ball_missed_min_m <= distance <= config.ball_missed_max_m:
+        return False
+    if abs(math.atan2(ball_rel[1], ball_rel[0])) > config.ball_missed_max_bearing_rad:
+        return False
+    pixel = point_to_pixel(view, (ball_rel[0], ball_rel[1], config.ball_radius_m))
+    return in_image(view, pixel, config.ball_missed_margin_px)
+
+
+def _note_missed_ball(inputs: BehaviorInputs, memory: BehaviorMemory, percept: BallPercept | None,
+                      expected_rel: Point | None, config: FieldPlayerConfig) -> None:
+    """A ball taken away (the paper's moved ball) is noticed by its absence where it should be:
+    far sooner than by waiting for its memory to age."""
+    if percept is not None or inputs.percepts is None:
+        if percept is not None:
+            memory.ball_missed_since_s = None
+        return  # no new image this tick: nothing learnt either way
+    view = inputs.percepts.view
+    if view is None or expected_rel is None or not should_show_ball(view, expected_rel, config):
+        memory.ball_missed_since_s = None
+    elif memory.ball_missed_since_s is None:
+        memory.ball_missed_since_s = inputs.time_s
+
+
 def _own_pose(inputs: BehaviorInputs, memory: BehaviorMemory) -> RobotPose | None:
     if inputs.pose.valid:
         pose = inputs.pose
@@ -194,6 +227,7 @@ def observe(inputs: BehaviorInputs, memory: BehaviorMemory, state: str, entered_
         ball_field = robot_to_field(pose, *ball_rel)
     else:
         ball_field = None
+    _note_missed_ball(inputs, memory, percept, ball_rel, config)
     last_seen = max(memory.ball_seen_s, estimate.last_seen_s if estimate.valid else -math.inf)
     posts = tuple(p for p in inputs.percepts.posts if p.colour == inputs.attack_colour) if inputs.percepts else ()
     return Situation(
@@ -201,6 +235,7 @@ def observe(inputs: BehaviorInputs, memory: BehaviorMemory, state: str, entered_
         phase_time_s=inputs.time_s - memory.phase_started_s, motion=inputs.motion,
         attack_colour=inputs.attack_colour, pose=pose, ball_rel=ball_rel, ball_field=ball_field,
         ball_age_s=inputs.time_s - last_seen, ball_percept=percept,
+        ball_missed_s=0.0 if memory.ball_missed_since_s is None else inputs.time_s - memory.ball_missed_since_s,
         ball_velocity_mps=(estimate.vx_mps, estimate.vy_mps) if estimate.valid else (0.0, 0.0),
         ball_camera=inputs.percepts.camera if percept is not None else None,
         frame_arrived=inputs.percepts is not None,

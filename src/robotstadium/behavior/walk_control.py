@@ -15,7 +15,7 @@ from robotstadium.behavior.geometry import Point, wrap_rad
 
 @dataclass(frozen=True)
 class WalkControlConfig:
-    max_vx_mps: float = 0.20  # SPEC 4a: 0.11-0.26 m/s walked without falls
+    max_vx_mps: float = 0.22  # the walk's own limit (8 cm steps of 0.36 s); SPEC 4a: 0.11-0.26 m/s walked
     max_back_vx_mps: float = 0.06
     max_vy_mps: float = 0.07
     max_vtheta_radps: float = 0.6

@@ -97,7 +97,7 @@ class OraclePerceptProvider:
             ball = self._false_ball(pose) or ball
         yaw = float(joint_angles_rad[nao.JOINT_INDEX["HeadYaw"]])
         pitch = float(joint_angles_rad[nao.JOINT_INDEX["HeadPitch"]])
-        return Percepts(time_s, cfg.camera, tuple(posts), tuple(beacons), ball, yaw, pitch)
+        return Percepts(time_s, cfg.camera, tuple(posts), tuple(beacons), ball, yaw, pitch, view=pose)
 
     def _landmark(self, pose: cg.CameraPose, robot, mark: Landmark):
         """(image x, bearing, distance or None) of a pole crossing the scan band, else None."""

@@ -34,7 +34,8 @@ class HeadConfig:
     sweep_yaw_min_rad: float = math.radians(-120.0)  # clamped to the joint's -119.5 deg
     sweep_yaw_max_rad: float = math.radians(120.0)
     elevation_step_rad: float = math.radians(30.0)
-    dwell_s: float = 0.35
+    min_elevation_change_rad: float = math.radians(10.0)  # a second pass nearer than this looks up
+    dwell_s: float = 0.2  # 3 camera frames at 15 fps (0.35 made a pass of 7 positions 3.1 s)
     settle_rad: float = math.radians(4.0)  # the head counts as "there" within this error
     track_gain: float = 0.8  # < 1: a noisy percept moves the head a little less than it asks
     history_s: float = 0.5  # measured head angles kept to look up an image's head pose
@@ -81,14 +82,13 @@ class HeadController:
         self._slot, self._direction = (0, 1) if nearest_min else (len(self.positions_rad) - 1, -1)
 
     def _sweep_pitch(self, base_pitch_rad: float) -> float:
-        # Level 0 is the requested elevation, level 1 is 30 deg further down (or up, when down is
-        # outside the limits), alternating pass by pass.
+        # Level 0 is the requested elevation, level 1 is 30 deg further down, alternating pass by
+        # pass; as far down as the neck goes when that is still a real change of view, else up.
         if self._level == 0:
             return _clamp_pitch(base_pitch_rad)
-        lower = base_pitch_rad + self.config.elevation_step_rad
-        if lower > _PITCH.upper_rad + math.radians(5.0):
-            lower = base_pitch_rad - self.config.elevation_step_rad
-        return _clamp_pitch(lower)
+        if _PITCH.upper_rad - base_pitch_rad < self.config.min_elevation_change_rad:
+            return _clamp_pitch(base_pitch_rad - self.config.elevation_step_rad)
+        return _clamp_pitch(base_pitch_rad + self.config.elevation_step_rad)
 
     def _step_sweep(self, frame: SensorFrame, request: HeadRequest, time_s: float) -> None:
         yaw_goal = self.positions_rad[self._slot]

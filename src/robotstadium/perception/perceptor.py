@@ -83,7 +83,7 @@ def perceive_image(
         time_s=image.time_s, camera=image.camera, posts=posts,
         beacons=detect_beacons(labels, view, config.field, config.beacons),
         ball=find_ball(labels, view, config.field.ball, config.ball),
-        head_yaw_rad=yaw, head_pitch_rad=pitch, goals=goals_from_posts(posts),
+        head_yaw_rad=yaw, head_pitch_rad=pitch, goals=goals_from_posts(posts), view=view.pose,
     )
     return Perception(percepts, labels, view)
 

@@ -143,7 +143,8 @@ def perception_view_command(
     result = perceive_image(image, frame, ct.load_default_table())
     out.mkdir(parents=True, exist_ok=True)
     write_picture(out / "perception.png", image.pixels_rgb, result)
-    percepts = dataclasses.asdict(result.percepts)
+    percepts = dataclasses.asdict(dataclasses.replace(result.percepts, view=None))  # a camera pose is no JSON
+    percepts.pop("view")
     (out / "percepts.json").write_text(json.dumps(percepts, indent=2))
     p = result.percepts
     typer.echo(f"posts {[(q.colour, q.side, round(q.distance_m or 0, 2)) for q in p.posts]}  beacons {[b.name for b in p.beacons]}  "
