@@ -9,7 +9,8 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from robotstadium.behavior.field_player_config import DEFAULT_FIELD_PLAYER
-from robotstadium.behavior.geometry import (carry_point, carry_pose, detour_waypoint, field_to_robot, goal_centre,
+from robotstadium.behavior.geometry import (AIM_POST_CLEARANCE_M, KICK_SPREAD_RAD, carry_point, carry_pose, detour_waypoint, field_to_robot,
+                                            goal_centre, kick_aim, kick_direction_rad,
                                             kick_stance, post_heading_correction_rad, robot_to_field, wrap_rad)
 from robotstadium.behavior.goalkeeper_config import DEFAULT_GOALKEEPER, guard_spot, in_goal_area
 from robotstadium.behavior.walk_control import WalkControlConfig, walk_velocities
@@ -75,6 +76,27 @@ def test_walk_velocities_face_far_targets_and_fine_tune_near_ones():
 def test_goal_centre_is_between_the_posts():
     assert goal_centre(DEFAULT_FIELD, "yellow")[1] == 0.0
     assert goal_centre(DEFAULT_FIELD, "blue")[0] < -DEFAULT_FIELD.half_length_m + 0.1
+
+
+def test_the_kick_aims_at_the_goal_centre_from_afar_and_straight_in_from_the_goal_line():
+    gx, gy = goal_centre(DEFAULT_FIELD, "yellow")
+    far = kick_aim((-1.0, 1.0), DEFAULT_FIELD, "yellow")
+    assert far[1] == pytest.approx(gy) and far[0] > gx  # the centre, behind the line
+    on_line = (gx + 0.01, -0.57)  # seed 100019: the ball stopped on the line beside the centre
+    assert abs(kick_direction_rad(on_line, DEFAULT_FIELD, "yellow")) < math.radians(10.0)  # straight in
+
+
+@settings(max_examples=200, deadline=None)
+@given(st.floats(-2.9, 2.9), st.floats(-1.9, 1.9))
+def test_the_aim_leaves_the_centre_only_as_far_as_the_kick_spread_keeps_it_between_the_posts(bx, by):
+    gx, gy = goal_centre(DEFAULT_FIELD, "yellow")
+    half_width = abs(DEFAULT_FIELD.goal_posts("yellow")["left"][1])
+    ax, ay = kick_aim((bx, by), DEFAULT_FIELD, "yellow")
+    assert ax > gx  # behind the goal line, inside the goal
+    if abs(ay - gy) > 1e-9:
+        assert (ay - gy) * (by - gy) > 0  # towards the ball's side
+        spread_m = math.hypot(gx - bx, gy - by) * math.tan(KICK_SPREAD_RAD)
+        assert abs(ay - gy) + spread_m <= half_width - AIM_POST_CLEARANCE_M + 1e-9
 
 
 @settings(max_examples=200, deadline=None)

@@ -9,13 +9,12 @@ import pytest
 
 from robotstadium.behavior.field_player import FieldPlayerBehavior
 from robotstadium.behavior.field_player_config import DEFAULT_FIELD_PLAYER
-from robotstadium.behavior.geometry import direction_rad, goal_centre, wrap_rad
+from robotstadium.behavior.geometry import wrap_rad
 from robotstadium.field import DEFAULT_FIELD
 from robotstadium.representations import RobotPose
 
 from .toy_world import ToyConfig, ToyWorld, run
 
-GOAL = goal_centre(DEFAULT_FIELD, "yellow")
 
 
 def _events(behavior: FieldPlayerBehavior) -> list[str]:
@@ -25,10 +24,15 @@ def _events(behavior: FieldPlayerBehavior) -> list[str]:
 def _assert_kicks_toward_goal(world: ToyWorld) -> None:
     hits = [k for k in world.kicks if k.hit]
     assert hits, f"no kick reached the ball: {world.kicks}"
+    posts = DEFAULT_FIELD.goal_posts("yellow")
+    line_x, (low_y, high_y) = posts["left"][0], sorted((posts["left"][1], posts["right"][1]))
     for kick in hits:
-        wanted = direction_rad(kick.ball_before, GOAL)
         heading = kick.robot.theta_rad + {"forward": 0.0, "side": math.pi / 2 if kick.foot == "right" else -math.pi / 2}[kick.style]
-        assert abs(wrap_rad(heading - wanted)) < math.radians(12.0)
+        # the kick line crosses the goal line between the posts
+        assert math.cos(heading) > 0.2, f"kicked away from the goal line: {kick}"
+        bx, by = kick.ball_before
+        crossing_y = by + math.tan(heading) * (line_x - bx)
+        assert low_y < crossing_y < high_y, f"the kick line crosses the goal line at y={crossing_y:.2f}: {kick}"
 
 
 @pytest.mark.parametrize("robot, ball", [

@@ -60,14 +60,37 @@ def direction_rad(start: Point, end: Point) -> float:
     return math.atan2(end[1] - start[1], end[0] - start[0])
 
 
+#: the kick's aim may move off the goal centre towards the ball's side by as much as the kick's
+#: spread allows: its direction scatters about 5 deg and the stance's heading 7 deg *(choice)*
+KICK_SPREAD_RAD = math.radians(12.0)
+AIM_POST_CLEARANCE_M = 0.1
+
+
+def kick_aim(ball: Point, field: FieldConfig, colour: GoalColour) -> Point:
+    """Where the kick aims: the paper's goal centre ("first post plus the offset to the centre"),
+    taken half a goal deep behind the line, and moved towards the ball's side of the goal as far
+    as the kick's spread over the distance keeps it between the posts.
+
+    From afar that is the centre. Near the goal it matters: a ball lying on the goal line beside
+    the centre (seed 100019) would otherwise be kicked along the line, from a stance the robot
+    could not reach beside the post, and it tried for 70 s.
+    """
+    gx, gy = goal_centre(field, colour)
+    half_width = abs(field.goal_posts(colour)["left"][1] - field.goal_posts(colour)["right"][1]) / 2.0
+    distance = math.hypot(gx - ball[0], gy - ball[1])
+    reach = max(0.0, half_width - AIM_POST_CLEARANCE_M - distance * math.tan(KICK_SPREAD_RAD))
+    behind = math.copysign(field.goal_depth_m / 2.0, gx)
+    return gx + behind, gy + min(max(ball[1] - gy, -reach), reach)
+
+
 def kick_direction_rad(ball: Point, field: FieldConfig, colour: GoalColour) -> float:
-    """From the ball to the goal centre: the paper's "first post plus the offset to the centre".
+    """From the ball to the kick's aim (`kick_aim`): the goal centre unless the ball is near.
 
     The first post's field position and the offset to the goal centre both come from the map, so
     in the field frame their sum is the goal centre; the post sighting itself corrects the heading
     (see `post_heading_correction_rad`).
     """
-    return direction_rad(ball, goal_centre(field, colour))
+    return direction_rad(ball, kick_aim(ball, field, colour))
 
 
 def post_heading_correction_rad(pose: RobotPose, post_field: Point, observed_bearing_rad: float) -> float:
