@@ -60,3 +60,33 @@ def test_walk_with_velocities_then_stop_ends_standing_still():
     # the odometry followed, without ground truth
     assert math.hypot(status.odometry.x_m - (truth.x_m + 1.5), status.odometry.y_m - truth.y_m) < 0.05
     assert abs(status.odometry.theta_rad - truth.theta_rad) < math.radians(3)
+
+
+def test_standing_the_ankles_lean_against_a_tilt_and_hold_still_when_there_is_none():
+    import math
+
+    import numpy as np
+
+    from robotstadium import nao
+    from robotstadium.motion.engine import EngineConfig
+
+    sim = make_simulation(3)
+    frame = sim.reset(seed=3, placements=[Placement(0.0, 0.0, 0.0)], ball_xy_m=(2.0, 1.0))[0]
+    engine, bare = MotionEngine(), MotionEngine(EngineConfig(stand_balance=None))
+    engine.reset(frame)
+    bare.reset(frame)
+    ankles = [nao.JOINT_INDEX["LAnklePitch"], nao.JOINT_INDEX["RAnklePitch"]]
+    targets, tilts = [], []
+    for _ in range(500):  # 5 s standing under physics: no rocking of its own
+        command, _ = engine.step(frame, MotionRequest())
+        frame = sim.step([replace(command, cameras=())])[0]
+        targets.append(command.joint_targets_rad[ankles].copy())
+        tilts.append(math.hypot(sim.truth().robots[0].roll_rad, sim.truth().robots[0].pitch_rad))
+    assert max(tilts[-200:]) < math.radians(3.0)
+    assert np.ptp(np.array(targets[-200:]), axis=0).max() < math.radians(1.0)
+    # the same frame, told the torso leans 6 deg forward: toes down, against the lean
+    leaning = replace(frame, inertial_pitch_rad=frame.inertial_pitch_rad + 0.1)
+    for _ in range(5):
+        with_balance, _ = engine.step(leaning, MotionRequest())
+        without, _ = bare.step(leaning, MotionRequest())
+    assert np.all(with_balance.joint_targets_rad[ankles] > without.joint_targets_rad[ankles] + 0.01)

@@ -28,8 +28,18 @@ from robotstadium.motion.kicks import kick_motion
 from robotstadium.motion.odometry import OdometryConfig, OdometryEstimator
 from robotstadium.motion.poses import STAND_POSE_RAD
 from robotstadium.motion.walk import WalkConfig, WalkGenerator
+from robotstadium.motion.walk_balance import BalanceConfig, BalanceFeedback
 from robotstadium.motion.walk_timeline import min_jerk
 from robotstadium.representations import ActuatorCommand, MotionRequest, MotionStatus, SensorFrame
+
+
+#: Standing, a shove is met by the ankles: their pitch and roll follow the torso's tilt and its
+#: rate, as the walk's feedback does for its stance leg. Measured on 0.1 s pushes in seeded random
+#: directions on a standing robot (2026-12-12): without it 9 of 36 (15-25 N) and 32 of 60 (20-30 N)
+#: toppled, with it 5 of 36 and 25 of 60 (25 N: 10 -> 3 of 20; 20 N and 30 N unchanged).
+STAND_BALANCE = BalanceConfig(ankle_pitch_gyro_gain=0.1, ankle_roll_gyro_gain=0.1, hip_roll_gyro_gain=0.0,
+                              ankle_pitch_tilt_gain=0.5, ankle_roll_tilt_gain=0.5, max_correction_rad=0.25,
+                              tilt_filter_s=0.02)
 
 
 @dataclass(frozen=True)
@@ -41,6 +51,8 @@ class EngineConfig:
     head: HeadConfig = field(default_factory=HeadConfig)
     requests: RequestLimits | None = None  # None: what the walk configuration can do
     stand_transition_s: float = 0.6  # from wherever the joints are to the stand pose
+    #: gyro and tilt feedback on both ankles while standing (None: the stand pose alone)
+    stand_balance: BalanceConfig | None = field(default_factory=lambda: STAND_BALANCE)
     detect_falls: bool = True
 
 
@@ -48,6 +60,7 @@ class MotionEngine:
     def __init__(self, config: EngineConfig = EngineConfig()) -> None:
         self.config = config
         self.walker = WalkGenerator(config.walk)
+        self._stand_balance = BalanceFeedback(config.stand_balance, config.walk.dt_s) if config.stand_balance else None
         self.odometry = OdometryEstimator(config.odometry)
         self.fall = FallDetector(config.fall)
         self.head = HeadController(config.head)
@@ -79,10 +92,15 @@ class MotionEngine:
         start = self._last_q if self._last_q is not None else frame.joint_angles_rad
         self._stand_from = np.array(start, dtype=float)
         self._stand_start_s = frame.time_s
+        if self._stand_balance is not None:
+            self._stand_balance.reset()
 
     def _stand_targets(self, frame: SensorFrame) -> np.ndarray:
         s = min_jerk((frame.time_s - self._stand_start_s) / self.config.stand_transition_s)
-        return self._stand_from + (STAND_POSE_RAD - self._stand_from) * s
+        q = self._stand_from + (STAND_POSE_RAD - self._stand_from) * s
+        if self._stand_balance is None:
+            return q
+        return self._stand_balance.apply(q, self._stand_balance.update(frame, None), None)
 
     def _start_walk(self, frame: SensorFrame, request: MotionRequest) -> None:
         if not self.walker.active:
