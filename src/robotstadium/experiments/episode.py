@@ -30,8 +30,8 @@ class EpisodeConfig:
     move_ball_every_s: float | None = None
     push_every_s: float | None = None
     #: magnitude range of a random shove, 0.1 s long, that *may* topple the robot: measured by
-    #: `motion-bench --sections pushes` (8 trials each), 10 N toppled 0/8, 15 N 2/8, 20 N 3/8,
-    #: 25 N 3/8, 30 N 7/8, 35 N 8/8
+    #: `motion-bench --sections pushes` (8 trials each, half of them walking), 10 N toppled 0/8,
+    #: 15 N 2/8, 20 N 3/8, 25 N 3/8, 30 N 6/8, 35 N 7/8 (with the standing balance, 2026-12-12)
     push_force_n: tuple[float, float] = (10.0, 30.0)
     attack: str = "yellow"
     video: bool = True
