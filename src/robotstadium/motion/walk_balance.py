@@ -23,13 +23,16 @@ class BalanceConfig:
     ankle_pitch_gyro_gain: float = 0.1
     ankle_roll_gyro_gain: float = 0.1
     hip_roll_gyro_gain: float = 0.1
-    ankle_pitch_tilt_gain: float = 0.0
+    # A shove while walking is met by the tilt as well as its rate, through a fast filter: pushed
+    # 0.1 s at 15-25 N in random directions, 30 of 96 walking robots toppled, 37 of 96 without
+    # (gain 0, filter 0.3 s, limit 0.15 rad); straight walks and their speed unchanged (2026-12-12)
+    ankle_pitch_tilt_gain: float = 0.3
     # side steps rolled a perturbed robot onto a foot's outer edge (12 deg, then a fall); the
     # roll itself, not only its rate, brings it back
     ankle_roll_tilt_gain: float = 0.3
     gyro_filter_s: float = 0.02  # low-pass of the gyro: the servo noise is not worth chasing
-    tilt_filter_s: float = 0.3
-    max_correction_rad: float = 0.15
+    tilt_filter_s: float = 0.05
+    max_correction_rad: float = 0.25
     pitch_reference_rad: float = 0.0  # the torso lean the walk asks for
 
 
