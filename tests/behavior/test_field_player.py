@@ -221,3 +221,16 @@ def test_no_kick_at_a_ball_that_was_taken_away_while_positioning():
     run(world, behavior, lambda w, b: b.state != "E6", max_time_s=world.time_s + 15.0)
     assert not world.kicks, "kicked at a ball nobody saw"
     assert behavior.log[-1].event == "T8"
+
+
+def test_a_robot_that_never_sees_the_posts_apart_steps_towards_the_middle_and_finds_them():
+    # On the goal line's extension the two posts stand one behind the other: no sweep or turn
+    # there ever shows both (seed 100041 swept nine times). The toy hides them within 0.3 m.
+    world = ToyWorld(RobotPose(3.0, -1.55, math.pi / 2), (1.0, 0.0))
+    world.post_blind_spot = (3.0, -1.55, 0.3)
+    behavior = FieldPlayerBehavior()
+    run(world, behavior, lambda w, b: b.state != "E1", max_time_s=90.0)
+    events = _events(behavior)
+    assert events[-1] == "T2", events
+    assert events.count("T1") >= DEFAULT_FIELD_PLAYER.goal_search_step_out_every - 1
+    assert math.hypot(world.robot.x_m - 3.0, world.robot.y_m + 1.55) >= 0.3  # it moved out

@@ -75,6 +75,9 @@ class ToyWorld:
     camera: str = "CameraTop"
     ball_velocity: tuple[float, float] = (0.0, 0.0)
     ball_hidden: bool = False
+    #: (x, y, radius) of a circle inside which no goal post is ever seen (the posts one behind
+    #: the other, say); None: none
+    post_blind_spot: tuple[float, float, float] | None = None
     fallen: str = "upright"
     kicks: list[KickRecord] = field(default_factory=list)
     goal: str | None = None
@@ -116,7 +119,9 @@ class ToyWorld:
     def _percepts(self) -> Percepts:
         h = self.config.camera_height_m
         posts = []
-        for colour in ("yellow", "blue"):
+        blind = self.post_blind_spot
+        in_blind_spot = blind is not None and math.hypot(self.robot.x_m - blind[0], self.robot.y_m - blind[1]) < blind[2]
+        for colour in () if in_blind_spot else ("yellow", "blue"):
             for side, (px, py) in self.field_map.goal_posts(colour).items():
                 x, y = field_to_robot(self.robot, px, py)
                 d, b = math.hypot(x, y), math.atan2(y, x)

@@ -34,7 +34,16 @@ def enter(state: str, event: str | None, s: Situation, m: BehaviorMemory, c: Fie
           field: FieldConfig) -> None:
     if state not in ("E6", "E7"):
         m.heading_correction_rad = 0.0  # the first post's correction holds for one kick only
-    if state == "E1" and event == "T1":
+    if state == "E1" and event == "T1" and (m.attempts + 1) % c.goal_search_step_out_every == 0:
+        # Several sweeps and turns without both posts: from where it stands the robot may never
+        # see them apart (on the goal line's extension they are one behind the other, seed
+        # 100041 swept 9 times). A few steps towards the field's middle give another view.
+        m.attempts += 1
+        m.start_phase("step_out", s.time_s)
+        m.step_out_target = step_out_target(s, c)
+        m.posts.clear()  # their bearings were carried for turns in place only
+        m.sideless_post = None
+    elif state == "E1" and event == "T1":
         m.attempts += 1
         # Turn towards the post not yet seen: with only the left post the goal extends right.
         sign = -1.0 if set(m.posts) == {"left"} else 1.0
@@ -85,7 +94,26 @@ def _search(s: Situation, m: BehaviorMemory, c: FieldPlayerConfig, pitch_rad: fl
     return MotionRequest("stand", head=head.sweep(pitch_rad), request_id=m.request_id)
 
 
+def step_out_target(s: Situation, c: FieldPlayerConfig) -> tuple[float, float, float]:
+    """(dx, dy, dtheta) of a walk towards the field's centre by goal_search_step_out_m, as far
+    as the robot's own pose tells where that is; straight ahead without a pose."""
+    if s.pose is None:
+        return c.goal_search_step_out_m, 0.0, 0.0
+    cx, cy = field_to_robot(s.pose, 0.0, 0.0)
+    distance = math.hypot(cx, cy)
+    if distance < 1e-6:
+        return c.goal_search_step_out_m, 0.0, 0.0
+    step = min(c.goal_search_step_out_m, distance)
+    return cx / distance * step, cy / distance * step, math.atan2(cy, cx)
+
+
 def act_e1(s, m, c, field) -> MotionRequest:
+    if m.phase == "step_out":
+        if not turn_done(s, m, c):
+            dx, dy, dtheta = m.step_out_target
+            return MotionRequest("walk_to", dx_m=dx, dy_m=dy, dtheta_rad=dtheta, head=LEVEL_HEAD,
+                                 request_id=m.request_id)
+        _start_sweep(s, m, c)
     return _search(s, m, c, c.goal_sweep_pitch_rad, LEVEL_HEAD)
 
 

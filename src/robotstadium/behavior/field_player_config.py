@@ -24,6 +24,10 @@ class FieldPlayerConfig:
     sweep_pass_timeout_s: float = 6.0  # a pass that reports no progress counts as done *(choice)*
     goal_sweep_pitch_rad: float = 0.0  # the paper: optical axis horizontal to find the posts
     goal_search_turn_rad: float = 40.0 * DEG  # E1: turn in place after a sweep without the goal
+    #: every this many sweeps without both posts, walk this far towards the field's centre instead
+    #: of turning *(choice)*: from some places the two posts never appear apart
+    goal_search_step_out_every: int = 4
+    goal_search_step_out_m: float = 0.6
     post_memory_s: float = 30.0  # remembered posts older than this are forgotten *(choice)*
     #: two posts of unknown side this far apart in bearing are told apart by their order
     min_post_separation_rad: float = 4.0 * DEG

@@ -46,6 +46,7 @@ class BehaviorMemory:
     sweep_target: int = 0  # the pass is over when the motion's sweep_index reaches this
     pass_started_s: float = 0.0
     turn_rad: float = 0.0  # the search turn in progress
+    step_out_target: tuple[float, float, float] = (0.0, 0.0, 0.0)  # E1: a few steps for another view
     kick_style: str = "forward"
     kick_foot: str = "right"
     kick_side_sign: float = 0.0  # side kick: +1 the kick goes to the robot's left, -1 right
