@@ -170,9 +170,10 @@ def _note_missed_ball(inputs: BehaviorInputs, memory: BehaviorMemory, percept: B
                       expected_rel: Point | None, config: FieldPlayerConfig) -> None:
     """A ball taken away (the paper's moved ball) is noticed by its absence where it should be:
     far sooner than by waiting for its memory to age."""
-    if percept is not None or inputs.percepts is None:
-        if percept is not None:
-            memory.ball_missed_since_s = None
+    if percept is not None:
+        memory.ball_missed_since_s = None
+        return
+    if inputs.percepts is None:
         return  # no new image this tick: nothing learnt either way
     view = inputs.percepts.view
     if view is None or expected_rel is None or not should_show_ball(view, expected_rel, config):

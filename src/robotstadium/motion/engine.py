@@ -52,7 +52,7 @@ class EngineConfig:
     requests: RequestLimits | None = None  # None: what the walk configuration can do
     stand_transition_s: float = 0.6  # from wherever the joints are to the stand pose
     #: gyro and tilt feedback on both ankles while standing (None: the stand pose alone)
-    stand_balance: BalanceConfig | None = field(default_factory=lambda: STAND_BALANCE)
+    stand_balance: BalanceConfig | None = STAND_BALANCE
     detect_falls: bool = True
 
 

@@ -91,10 +91,10 @@ class GetUp:
         self._wait_until_s = 0.0
         self._motion_over_s: float | None = None
         self._back_since_s: float | None = None  # a rise from the front found lying on the back
-        self._rolls_failed = 0  # rolls from the back begun in this get-up (each but the last failed)
+        self._rolls_begun = 0  # rolls from the back in this get-up: all but the last have failed
 
     def start(self, frame: SensorFrame, fall_state: FallState) -> None:
-        self.attempts = self._rolls_failed = 0
+        self.attempts = self._rolls_begun = 0
         self.finished = self.succeeded = False
         self._player = None
         self._motion_over_s = None
@@ -118,9 +118,9 @@ class GetUp:
         if self.motion_name == "roll_over_back":
             # A roll that left the robot on its back again is tried the other way round next:
             # over one shoulder it may be blocked by how the robot lies, over the other not.
-            if self._rolls_failed % 2 == 1:
+            if self._rolls_begun % 2 == 1:
                 motion = _mirrored(self.motion_name)
-            self._rolls_failed += 1
+            self._rolls_begun += 1
         self._player = KeyframePlayer(motion, frame)
         self._motion_over_s = self._back_since_s = None
         self.attempts += 1
