@@ -76,7 +76,7 @@ def kick_aim(ball: Point, field: FieldConfig, colour: GoalColour) -> Point:
     could not reach beside the post, and it tried for 70 s.
     """
     gx, gy = goal_centre(field, colour)
-    half_width = abs(field.goal_posts(colour)["left"][1] - field.goal_posts(colour)["right"][1]) / 2.0
+    half_width = field.post_centre_y_m
     distance = math.hypot(gx - ball[0], gy - ball[1])
     reach = max(0.0, half_width - AIM_POST_CLEARANCE_M - distance * math.tan(KICK_SPREAD_RAD))
     behind = math.copysign(field.goal_depth_m / 2.0, gx)

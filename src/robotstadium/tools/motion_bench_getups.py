@@ -19,12 +19,11 @@ from typing import Callable
 import numpy as np
 
 from robotstadium.behavior.field_player_config import DEFAULT_FIELD_PLAYER
-from robotstadium.motion.engine import MotionEngine
 from robotstadium.representations import MotionRequest
-from robotstadium.stadium.simulation import Placement, Simulation, StadiumConfig
+from robotstadium.stadium.simulation import Simulation, StadiumConfig
+from robotstadium.tools.motion_bench_pushes import shove, start_trial
 
-PUSH_FORCE_N = 40.0  # the pushes section: 35 N toppled 8 of 8
-PUSH_DURATION_S = 0.1
+PUSH_FORCE_N = 40.0  # the pushes section: 35 N toppled 7 of 8
 
 
 @dataclass(frozen=True)
@@ -40,22 +39,19 @@ class GetUpTrial:
 
 def get_up_after_push(sim: Simulation, seed: int, angle_rad: float, walking: bool, before_s: float = 2.0,
                       limit_s: float = 60.0, get_up_timeout_s: float = DEFAULT_FIELD_PLAYER.get_up_timeout_s) -> GetUpTrial:
-    frames = sim.reset(seed, [Placement(-1.0, 0.0, 0.0)])
-    engine = MotionEngine()
-    engine.reset(frames[0])
+    frames, engine, request = start_trial(sim, seed, walking)
     dt = sim.config.control_timestep_s
-    request = MotionRequest(kind="walk", vx_mps=0.2, request_id=1) if walking else MotionRequest(request_id=1)
     pushed_s, asked_s, requests, fell, stood_s = None, None, 0, False, None
     while frames[0].time_s < before_s + limit_s:
         t = frames[0].time_s
         if pushed_s is None and t >= before_s:
-            sim.push(0, (PUSH_FORCE_N * math.cos(angle_rad), PUSH_FORCE_N * math.sin(angle_rad), 0.0), PUSH_DURATION_S)
+            shove(sim, PUSH_FORCE_N, angle_rad)
             pushed_s = t
         command, status = engine.step(frames[0], request)
         frames = sim.step([command])
         lying = status.fallen in ("fallen_front", "fallen_back")
         fell = fell or lying
-        if fell and request.kind != "get_up" and lying:
+        if lying and request.kind != "get_up":
             requests, asked_s = requests + 1, t
             request = MotionRequest(kind="get_up", request_id=request.request_id + 1)
         elif request.kind == "get_up":

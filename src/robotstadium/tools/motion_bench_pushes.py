@@ -20,17 +20,28 @@ PUSH_DURATION_S = 0.1
 FORCES_N = (10.0, 15.0, 20.0, 25.0, 30.0, 35.0)
 
 
-def push_topples(sim: Simulation, seed: int, force_n: float, angle_rad: float, walking: bool,
-                 before_s: float = 3.0, after_s: float = 3.0) -> bool:
+def start_trial(sim: Simulation, seed: int, walking: bool) -> tuple[list, MotionEngine, MotionRequest]:
+    """A robot in the own half, standing or walking forwards: its frames, engine and request."""
     frames = sim.reset(seed, [Placement(-1.0, 0.0, 0.0)])
     engine = MotionEngine()
     engine.reset(frames[0])
     request = MotionRequest(kind="walk", vx_mps=0.2, request_id=1) if walking else MotionRequest(request_id=1)
+    return frames, engine, request
+
+
+def shove(sim: Simulation, force_n: float, angle_rad: float) -> None:
+    """A horizontal push on the torso, PUSH_DURATION_S long, towards angle_rad (field frame)."""
+    sim.push(0, (force_n * math.cos(angle_rad), force_n * math.sin(angle_rad), 0.0), PUSH_DURATION_S)
+
+
+def push_topples(sim: Simulation, seed: int, force_n: float, angle_rad: float, walking: bool,
+                 before_s: float = 3.0, after_s: float = 3.0) -> bool:
+    frames, engine, request = start_trial(sim, seed, walking)
     ticks_before = int(round(before_s / sim.config.control_timestep_s))
     ticks_after = int(round(after_s / sim.config.control_timestep_s))
     for k in range(ticks_before + ticks_after):
         if k == ticks_before:
-            sim.push(0, (force_n * math.cos(angle_rad), force_n * math.sin(angle_rad), 0.0), PUSH_DURATION_S)
+            shove(sim, force_n, angle_rad)
         command, _ = engine.step(frames[0], request)
         frames = sim.step([command])
     return not sim.truth().robots[0].upright
