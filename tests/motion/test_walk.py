@@ -99,13 +99,15 @@ def test_joint_targets_stay_in_limits_and_within_the_motor_speeds(velocity):
     assert all(not o.clamped_joints for o in outputs)
 
 
-def test_full_speed_swing_asks_the_motors_for_at_most_half_again_their_speed():
-    # A known limit: at 0.22 m/s the swing hip's peak demand exceeds 6.4 rad/s and the servos'
-    # slew shapes the swing. This guards against it getting worse.
+def test_full_speed_swing_asks_the_motors_for_at_most_three_quarters_again_their_speed():
+    # A known limit, and a departure from the real Nao: at 0.22 m/s and more the quick, high swing
+    # (4 cm lift for long steps, against scuffing) asks the knee for up to 1.7 times its 6.4 rad/s
+    # (2.6 times at the full 0.32 m/s); the simulated servos have no speed limit, a real Nao's
+    # would shape the swing. This guards against it getting worse.
     _, _, outputs = _kinematic_walk(lambda w, o: w.set_velocity(0.22, 0.0, 0.0), 6.0)
     q = np.array([o.joint_targets_rad for o in outputs])
     ratio = (np.abs(np.diff(q, axis=0)) / WalkConfig().dt_s / nao.JOINT_MAX_SPEED_RADPS).max()
-    assert 1.0 < ratio < 1.5
+    assert 1.0 < ratio < 1.75
 
 
 def test_turn_in_place_reaches_the_angle_kinematically():

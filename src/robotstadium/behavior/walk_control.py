@@ -11,14 +11,16 @@ import math
 from dataclasses import dataclass
 
 from robotstadium.behavior.geometry import Point, wrap_rad
+from robotstadium.motion.walk_limits import WALK_LIMITS
 
 
 @dataclass(frozen=True)
 class WalkControlConfig:
-    max_vx_mps: float = 0.22  # the walk's own limit (8 cm steps of 0.36 s); SPEC 4a: 0.11-0.26 m/s walked
-    max_back_vx_mps: float = 0.06
-    max_vy_mps: float = 0.07
-    max_vtheta_radps: float = 0.6
+    # What the walk grants (motion.walk_limits), not a copy: asking for more was clamped anyway
+    max_vx_mps: float = WALK_LIMITS.max_forward_mps
+    max_back_vx_mps: float = min(0.06, WALK_LIMITS.max_backward_mps)  # backwards is blind: slower
+    max_vy_mps: float = WALK_LIMITS.max_side_mps
+    max_vtheta_radps: float = WALK_LIMITS.max_turn_radps
     position_gain_per_s: float = 1.2  # velocity per metre of error, near the target
     cruise_side_gain_per_s: float = 0.4
     #: rad/s per rad of heading error. Low: the walk holds its own heading goal, so a turn rate

@@ -60,12 +60,14 @@ def interpolate_pose(a: Pose2D, b: Pose2D, fraction: float) -> Pose2D:
 
 @dataclass(frozen=True)
 class StepLimits:
-    forward_m: float = 0.08  # per step: 0.2 m/s at 0.4 s steps (0.10 slipped and spun the support foot)
+    forward_m: float = 0.09  # per step (0.10 slipped and spun the support foot)
     backward_m: float = 0.05
-    side_m: float = 0.03  # an opening sideways step (0.05 rolled a perturbed robot 25 deg and fell)
-    turn_rad: float = math.radians(20.0)  # an opening turn step
+    side_m: float = 0.055  # an opening sideways step: 0.09 m/s at 0.28 s steps (4 of 4 upright)
+    # An opening turn step: 46 deg/s turning in place. 36 deg turned 65 deg/s (no falls), but
+    # asked the shared HipYawPitch motor for 1.2 times its 4.16 rad/s.
+    turn_rad: float = 0.45
     closing_turn_rad: float = math.radians(6.0)  # a closing step may toe in this much (heading fixes)
-    speed_change_m: float = 0.04  # largest change of sx from one step to the next (no jerky starts)
+    speed_change_m: float = 0.06  # largest change of sx from one step to the next (no jerky starts)
     stance_width_m: float = 0.10  # between the ankles (the hips are 0.10 m apart)
 
 

@@ -25,6 +25,8 @@ from robotstadium.motion.leg_fk import LegKinematics
 from robotstadium.motion.leg_ik import solve_legs
 from robotstadium.motion.poses import STAND_POSE_RAD
 from robotstadium.motion.preview_control import PreviewConfig, PreviewController
+from robotstadium.motion.step_adjust import (CaptureError, CapturePointEstimator, StepAdjustConfig, adjusted_landing,
+                                             falls_over_support, hurried)
 from robotstadium.motion.walk_balance import BalanceConfig, BalanceFeedback
 from robotstadium.motion.walk_timeline import Timeline, TimedStep, TimelineConfig, zmp_point
 from robotstadium.representations import SensorFrame
@@ -33,17 +35,24 @@ from robotstadium.representations import SensorFrame
 @dataclass(frozen=True)
 class WalkConfig:
     dt_s: float = 0.01
-    step_duration_s: float = 0.36  # 0.40 walked 0.16 m/s over 2 m, 0.36 walks 0.175 (0/12 falls)
+    # 9 cm steps (footsteps.StepLimits) every 0.28 s walk 0.31 m/s steady; at 0.36 s 0.24, and
+    # 10 cm steps slipped more than they gained (0.25-0.31 m/s, odometry off up to 0.09 m)
+    step_duration_s: float = 0.28
+    # Small steps take longer: a short step at 0.28 s would still swing the knee faster than its
+    # motor can (the lift needs its time), so the step time grows to this as the step shrinks.
+    slow_step_duration_s: float = 0.44
     double_support_ratio: float = 0.30  # SPEC 4a: 30 % walked, 15 % fell
     start_hold_s: float = 0.10  # the ZMP waits between the feet while the torso lowers
-    start_shift_s: float = 0.35  # the first double support: the CoM moves onto the first support
+    start_shift_s: float = 0.25  # the first double support: the CoM moves onto the first support
     torso_height_m: float = 0.305  # below the stand's 0.326 m so that long steps stay reachable
     torso_pitch_rad: float = math.radians(3.0)
-    settle_s: float = 0.20  # after the terminal shift, before the walk reports done
+    settle_s: float = 0.10  # after the terminal shift, before the walk reports done
     heading_gain: float = 1.0  # step yaw per rad of heading error (the torso turns half of it)
     steer_distance_m: float = 0.4  # beyond this a walk_to walks facing its target
-    arrive_tolerance_m: float = 0.01
-    arrive_tolerance_rad: float = math.radians(1.0)
+    # Tighter than this, quick steps never arrive: stepping in place rocks the heading +-1.5 deg
+    # and the position by a centimetre, and a 1 cm / 1 deg goal kept the robot stepping for ever.
+    arrive_tolerance_m: float = 0.015
+    arrive_tolerance_rad: float = math.radians(2.0)
     # Torso placements per tick that put the model's CoM on the preview's (warm-started from the
     # last tick). One is cheaper but slipped more: seed 0 walked 2.13 m for 2.0, odometry off 0.15.
     com_iterations: int = 1
@@ -52,10 +61,19 @@ class WalkConfig:
     timeline: TimelineConfig = field(default_factory=TimelineConfig)
     preview: PreviewConfig = field(default_factory=PreviewConfig)
     balance: BalanceConfig = field(default_factory=BalanceConfig)
+    step_adjust: StepAdjustConfig = field(default_factory=StepAdjustConfig)
 
     @property
     def max_speed_mps(self) -> float:
         return self.limits.forward_m / self.step_duration_s
+
+    def step_time_s(self, size: StepSize) -> float:
+        """The step's duration: step_duration_s for a full step (or more), slow_step_duration_s for none."""
+        lim = self.limits
+        sx_max = lim.forward_m if size.sx_m >= 0 else lim.backward_m
+        share = min(1.0, math.sqrt((size.sx_m / sx_max) ** 2 + (size.sy_m / lim.side_m) ** 2
+                                   + (size.stheta_rad / lim.turn_rad) ** 2))
+        return self.slow_step_duration_s + (self.step_duration_s - self.slow_step_duration_s) * share
 
 
 @dataclass(frozen=True)
@@ -111,6 +129,10 @@ class WalkGenerator:
         height_drop = -0.5 * (soles["left"][2, 3] + soles["right"][2, 3]) - cfg.torso_height_m
         pc = replace(cfg.preview, dt_s=cfg.dt_s, com_height_m=com_height - height_drop)
         self.preview = PreviewController(pc, com_xy)
+        self.capture = CapturePointEstimator(cfg.step_adjust, pc.com_height_m, cfg.dt_s)
+        self.capture_error = CaptureError()
+        self.landings_adjusted = 0
+        self._next_ds_s: float | None = None  # a hurried step's successor starts at once
         self.base_pose = np.array(base_pose_rad, dtype=float)  # arms and head come from it
         self.q = np.array(measured_q, dtype=float)
         self.com_offset = com_t
@@ -184,27 +206,48 @@ class WalkGenerator:
             return StepSize(rem.x_m, rem.y_m, theta)
         v = self.velocity
         correction = self.heading_error_rad * cfg.heading_gain if index == 0 else 0.0
+        # The step's length at the step time it will take (one fixed-point pass: time <-> size).
+        t = cfg.step_time_s(StepSize(v.sx_m * t, 2.0 * v.sy_m * t, 2.0 * v.stheta_rad * t))
         return StepSize(v.sx_m * t, 2.0 * v.sy_m * t, 2.0 * v.stheta_rad * t + correction)
 
     def _plan(self, start_s: float, first_swing: str | None = None, first: bool = False) -> Timeline:
-        cfg = self.config
-        ds = cfg.step_duration_s * cfg.double_support_ratio
-        ss = cfg.step_duration_s - ds
-        walk_target = None
-        if self.mode == "target" and self.target_odo is not None:
-            walk_target = self.target_odo.relative_to(self.world_from_walk)
         feet = {"left": self.left, "right": self.right}
         swing = first_swing or self._next_swing
         if first:
-            swing = fs.first_swing_side(self._wanted(0, "left", feet["right"], walk_target))
-        steps: list[TimedStep] = []
-        t, terminal = start_s, False
+            swing = fs.first_swing_side(self._wanted(0, "left", feet["right"], self._walk_target()))
         previous_sx = 0.0 if first else self._last_sx
-        for i in range(cfg.planned_steps):
+        steps, feet, terminal = self._plan_steps(feet, swing, start_s, previous_sx, first, self.config.planned_steps,
+                                                 first_ds_s=None if first else self._next_ds_s)
+        return self._timeline(start_s, steps, feet, terminal, self._prev_zmp)
+
+    def _walk_target(self) -> Pose2D | None:
+        if self.mode == "target" and self.target_odo is not None:
+            return self.target_odo.relative_to(self.world_from_walk)
+        return None
+
+    def _timeline(self, start_s: float, steps: list[TimedStep], feet: dict, terminal: bool,
+                  initial_zmp: np.ndarray) -> Timeline:
+        final = 0.5 * (feet["left"].xy + feet["right"].xy)
+        self._planned_serial = self._serial
+        return Timeline(start_s, tuple(steps), initial_zmp, terminal, final, self.config.timeline)
+
+    def _plan_steps(self, feet: dict, swing: str, t: float, previous_sx: float, first: bool, count: int,
+                    index0: int = 0, first_ds_s: float | None = None) -> tuple[list[TimedStep], dict, bool]:
+        """Up to `count` steps from `feet`, opening with `swing` at time t: (steps, feet after, terminal)."""
+        cfg = self.config
+        walk_target = self._walk_target()
+        steps: list[TimedStep] = []
+        terminal = False
+        for i in range(index0, index0 + count):
             support = feet[fs.other_side(swing)]
-            size, _ = fs.limit_step(self._wanted(i, swing, support, walk_target), swing, cfg.limits, previous_sx)
+            wanted = self._wanted(i, swing, support, walk_target)
+            size, _ = fs.limit_step(wanted, swing, cfg.limits, previous_sx)
             previous_sx = size.sx_m
             land = fs.landing(support, swing, size, cfg.limits)
+            # Timed by what is asked, not by what this foot may do: a sideways walk's closing step
+            # (no side motion of its own) takes as long as the opening one.
+            duration = cfg.step_time_s(wanted)
+            ds, ss = duration * cfg.double_support_ratio, duration * (1.0 - cfg.double_support_ratio)
             if size.is_zero and self._goal_reached(swing, support, walk_target):
                 parallel = land.relative_to(feet[swing])
                 if max(abs(parallel.x_m), abs(parallel.y_m)) < 1e-3 and abs(parallel.theta_rad) < 0.01:
@@ -212,15 +255,46 @@ class WalkGenerator:
                     break
                 terminal = True
             step_ds = cfg.start_shift_s if (first and i == 0) else ds
+            if first_ds_s is not None and i == index0:
+                step_ds = first_ds_s
             steps.append(TimedStep(fs.Footstep(swing, support, feet[swing], land, size, t), step_ds, ss))
             feet = {**feet, swing: land}
             t += step_ds + ss
             swing = fs.other_side(swing)
             if terminal:
                 break
-        final = 0.5 * (feet["left"].xy + feet["right"].xy)
-        self._planned_serial = self._serial
-        return Timeline(start_s, tuple(steps), self._prev_zmp, terminal, final, cfg.timeline)
+        return steps, feet, terminal
+
+    def _adjust_landing(self, frame: SensorFrame, pitch_reference_rad: float) -> None:
+        """During a swing, move its landing by the capture-point error and re-plan the steps after it."""
+        cfg = self.config.step_adjust
+        error = self.capture.update(frame, pitch_reference_rad)
+        self.capture_error = error
+        tl = self.timeline
+        if not cfg.enabled or not tl.steps:
+            return
+        current = tl.steps[0]
+        if not current.swing_start_s <= self.t_s <= current.end_s:
+            return
+        phase = (self.t_s - current.swing_start_s) / current.single_support_s
+        st = current.step
+        land = st.swing_to
+        if phase <= cfg.latest_phase:
+            nominal = fs.landing(st.support, st.swing_side, st.size, self.config.limits)
+            land = adjusted_landing(nominal, st.support, st.swing_side, error, cfg)
+        retimed = hurried(current, self.t_s, cfg) if falls_over_support(st.swing_side, error, cfg) else None
+        if retimed is None and float(np.hypot(*(land.xy - st.swing_to.xy))) < cfg.replan_change_m:
+            return
+        if retimed is not None:
+            self._next_ds_s = cfg.hurry_double_support_s  # the step-boundary plan keeps it short
+        moved = replace(retimed or current, step=replace(st, swing_to=land))
+        feet = {st.swing_side: land, st.support_side: st.support}
+        rest, feet, terminal = self._plan_steps(feet, st.support_side, moved.end_s, st.size.sx_m, False,
+                                                self.config.planned_steps - 1, index0=1, first_ds_s=self._next_ds_s)
+        if tl.terminal and not rest:
+            terminal = True
+        self.timeline = self._timeline(tl.start_s, [moved, *rest], feet, terminal, tl.initial_zmp_m)
+        self.landings_adjusted += 1
 
     def _goal_reached(self, swing: str, support: Pose2D, walk_target: Pose2D | None) -> bool:
         if self.stop_requested or self.mode == "velocity":
@@ -263,15 +337,17 @@ class WalkGenerator:
                 self.timeline = self._plan(self.t_s)
             else:
                 self.timeline = replace(tl, steps=(), start_s=self.t_s, initial_zmp_m=self._prev_zmp)
+            self._next_ds_s = None
         elif not tl.steps and (not tl.terminal or self._serial != self._planned_serial):
             # A request during the closing shift: walk on from where the ZMP is now.
             self._prev_zmp = self._reference(tl, 1)[0]
             self.timeline = self._plan(self.t_s)
+        ramp = min(1.0, self.t_s / max(cfg.start_hold_s + cfg.start_shift_s, 1e-6))
+        self._adjust_landing(frame, cfg.torso_pitch_rad * ramp)
         tl = self.timeline
         n = cfg.preview.preview_ticks + 1
         com_xy = self.preview.step(self._reference(tl, n))
         left, right, lift_l, lift_r, swinging = tl.feet_at(self.t_s, self.left, self.right)
-        ramp = min(1.0, self.t_s / max(cfg.start_hold_s + cfg.start_shift_s, 1e-6))
         height = self.start_height_m + (cfg.torso_height_m - self.start_height_m) * ramp
         yaw = left.theta_rad + 0.5 * fs.wrap_angle(right.theta_rad - left.theta_rad)
         adjust = self.balance.update(frame, swinging)

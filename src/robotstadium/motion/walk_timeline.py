@@ -21,12 +21,22 @@ class TimelineConfig:
     # Towards the other foot: less sway. At 5 mm perturbed robots rolled onto the outer edge of
     # the stance foot and side steps fell (2 of 4 seeds); 15 mm: 0 of 10, and straighter walks.
     zmp_inward_m: float = 0.015
+    # The swing foot's lift grows with the step's length: 2.2 cm scuffed the carpet at 9 cm steps
+    # (0.08-0.12 m/s over 2 m against 0.24 at 4 cm), while short steps keep the knees within the
+    # motors' speeds with 2.2 cm.
     step_height_m: float = 0.022
-    final_shift_s: float = 0.30  # terminal double support back to the middle of the feet
+    long_step_height_m: float = 0.04
+    short_step_m: float = 0.05  # up to this long a step lifts step_height_m
+    long_step_m: float = 0.09  # from this long on, long_step_height_m
+    final_shift_s: float = 0.20  # terminal double support back to the middle of the feet
     # "cosine" peaks at 1.57 d/T against min-jerk's 1.88 d/T (the swing hip nearer its 6.4
     # rad/s), but its acceleration jumps at lift-off and touch-down: over 6 perturbed 2 m walks
     # it drifted 0.2-0.3 m sideways and up to 6 deg, min-jerk 0.05 m and 2 deg.
     swing_profile: str = "min_jerk"
+
+    def lift_m(self, step_length_m: float) -> float:
+        share = min(1.0, max(0.0, (abs(step_length_m) - self.short_step_m) / (self.long_step_m - self.short_step_m)))
+        return self.step_height_m + (self.long_step_height_m - self.step_height_m) * share
 
 
 def min_jerk(fraction: float) -> float:
@@ -142,7 +152,7 @@ class Timeline:
             phase = (t_s - ts.swing_start_s) / ts.single_support_s
             ease = cosine_ease(phase) if self.config.swing_profile == "cosine" else min_jerk(phase)
             swing = interpolate_pose(st.swing_from, st.swing_to, ease)
-            lift = self.config.step_height_m * 0.5 * (1.0 - math.cos(2.0 * math.pi * min(1.0, phase)))
+            lift = self.config.lift_m(st.size.sx_m) * 0.5 * (1.0 - math.cos(2.0 * math.pi * min(1.0, phase)))
             swinging = st.swing_side
         if st.swing_side == "left":
             return swing, st.support, lift, 0.0, swinging
