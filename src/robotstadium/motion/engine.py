@@ -26,7 +26,9 @@ from robotstadium.motion.head_control import HeadConfig, HeadController
 from robotstadium.motion.keyframes import KeyframePlayer
 from robotstadium.motion.kicks import kick_motion
 from robotstadium.motion.odometry import OdometryConfig, OdometryEstimator
+from robotstadium.motion.footsteps import Pose2D
 from robotstadium.motion.poses import STAND_POSE_RAD
+from robotstadium.motion.step_adjust import CapturePointEstimator
 from robotstadium.motion.walk import WalkConfig, WalkGenerator
 from robotstadium.motion.walk_balance import BalanceConfig, BalanceFeedback
 from robotstadium.motion.walk_timeline import min_jerk
@@ -51,6 +53,14 @@ class EngineConfig:
     head: HeadConfig = field(default_factory=HeadConfig)
     requests: RequestLimits | None = None  # None: what the walk configuration can do
     stand_transition_s: float = 0.6  # from wherever the joints are to the stand pose
+    #: standing, both ankles lean the body forwards by this (negative ankle pitch tips the shins
+    #: forwards): the stand pose's centre of mass is 1.2 cm behind the soles' centre, which left
+    #: less room for a shove backwards than forwards
+    stand_lean_rad: float = 0.0
+    #: standing, a capture point this far out (m, forward/backward and sideways) is more than the
+    #: ankles hold: the walk takes a recovery step towards it (None: never)
+    stand_step_threshold_m: tuple[float, float] | None = (0.05, 0.04)
+    stand_step_gain: float = 1.0  # the step's target per metre of capture-point error
     #: gyro and tilt feedback on both ankles while standing (None: the stand pose alone)
     stand_balance: BalanceConfig | None = STAND_BALANCE
     detect_falls: bool = True
@@ -67,6 +77,9 @@ class MotionEngine:
         self.get_up = GetUp(config.get_up)
         self.limits = config.requests or RequestLimits.from_walk(config.walk)
         self._stand_settled = False
+        self._stand_pose = np.array(STAND_POSE_RAD, dtype=float)
+        for name in ("LAnklePitch", "RAnklePitch"):
+            self._stand_pose[nao.JOINT_INDEX[name]] -= config.stand_lean_rad
 
     def reset(self, frame: SensorFrame) -> None:
         self.odometry.reset(frame)
@@ -83,6 +96,7 @@ class MotionEngine:
         self._walk_request: MotionRequest | None = None
         self._last_q: np.ndarray | None = None
         self._begin_stand(frame)
+        self.recovery_steps = 0
 
     # --- motions ----------------------------------------------------------------------------------
     def _begin_stand(self, frame: SensorFrame) -> None:
@@ -92,12 +106,13 @@ class MotionEngine:
         start = self._last_q if self._last_q is not None else frame.joint_angles_rad
         self._stand_from = np.array(start, dtype=float)
         self._stand_start_s = frame.time_s
+        self._stand_capture = CapturePointEstimator(self.config.walk.step_adjust, 0.26, self.config.walk.dt_s)
         if self._stand_balance is not None:
             self._stand_balance.reset()
 
     def _stand_targets(self, frame: SensorFrame) -> np.ndarray:
         s = min_jerk((frame.time_s - self._stand_start_s) / self.config.stand_transition_s)
-        q = self._stand_from + (STAND_POSE_RAD - self._stand_from) * s
+        q = self._stand_from + (self._stand_pose - self._stand_from) * s
         if self._stand_balance is None:
             return q
         return self._stand_balance.apply(q, self._stand_balance.update(frame, None), None)
@@ -115,6 +130,23 @@ class MotionEngine:
     def _start_kick(self, frame: SensorFrame, request: MotionRequest) -> None:
         self._kick = KeyframePlayer(kick_motion(request.kick_foot, request.kick_style), frame)
         self.motion = f"kick_{request.kick_style}_{request.kick_foot}"
+
+    def _recovery_step(self, frame: SensorFrame) -> bool:
+        """Standing and shoved beyond what the ankles hold: a step towards the capture point."""
+        cfg = self.config
+        error = self._stand_capture.update(frame, 0.0, np.zeros(2))
+        if cfg.stand_step_threshold_m is None or not self._stand_settled or self._pending is not None:
+            return False
+        fwd, side = cfg.stand_step_threshold_m
+        if abs(error.forward_m) < fwd and abs(error.left_m) < side:
+            return False
+        self.walker.start(frame.joint_angles_rad, self.odometry.pose, hurry=True)
+        target = Pose2D(cfg.stand_step_gain * error.forward_m, cfg.stand_step_gain * error.left_m)
+        self.walker.set_target(self.odometry.pose.compose(target))
+        self.motion = "walk"
+        self._walk_request = None  # nobody asked: when it is over the robot stands again
+        self.recovery_steps += 1
+        return True
 
     # --- requests ---------------------------------------------------------------------------------
     def _accept(self, frame: SensorFrame, request: MotionRequest, fallen: str) -> None:
@@ -218,6 +250,8 @@ class MotionEngine:
                     self.done = True
         else:
             q = self._stand_targets(frame)
+            if self._recovery_step(frame):
+                q = self.walker.step(frame, self.odometry.pose).joint_targets_rad
         self._stand_settled = self.motion == "stand" and frame.time_s - self._stand_start_s >= self.config.stand_transition_s
         if self.motion == "stand" and self._walk_request is None and self._pending is None and self.refused is None:
             self.done = self.done or self._stand_settled

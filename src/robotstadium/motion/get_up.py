@@ -41,6 +41,7 @@ class GetUpConfig:
     roll_over_when_front: bool = False  # the paper's way: roll onto the back, then the back get-up
     roll_over_when_back: bool = True  # this model's way: roll onto the front, then the front get-up
     max_attempts: int = 8
+    time_scale: float = 1.0  # every keyframe of a rise (not of a roll) takes this times its time
     settle_s: float = 0.3  # lie still this long before starting (the bounce after the impact)
     upright_wait_s: float = 0.6  # after the motion, time for the detector to confirm "upright"
     roll_settle_s: float = 0.4  # after a roll, time to come to rest before the get-up starts
@@ -121,6 +122,8 @@ class GetUp:
             if self._rolls_begun % 2 == 1:
                 motion = _mirrored(self.motion_name)
             self._rolls_begun += 1
+        if self.config.time_scale != 1.0 and self.motion_name not in ROLLS:
+            motion = motion.scaled(self.config.time_scale)
         self._player = KeyframePlayer(motion, frame)
         self._motion_over_s = self._back_since_s = None
         self.attempts += 1

@@ -74,6 +74,12 @@ class KeyframeMotion:
     def duration_s(self) -> float:
         return float(sum(k.duration_s for k in self.keyframes))
 
+    def scaled(self, time_scale: float) -> "KeyframeMotion":
+        """The same poses, each reached in time_scale times its duration."""
+        if not (time_scale > 0 and math.isfinite(time_scale)):
+            raise ValueError(f"time_scale must be finite and positive, got {time_scale}")
+        return replace(self, keyframes=tuple(replace(k, duration_s=k.duration_s * time_scale) for k in self.keyframes))
+
     def mirrored(self, name: str | None = None) -> "KeyframeMotion":
         """The motion for the other side (a right kick becomes a left kick)."""
         frames = tuple(

@@ -15,12 +15,11 @@ rocking of the gait from moving the feet at all.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 
 import numpy as np
 
 from robotstadium.motion.footsteps import Pose2D
-from robotstadium.motion.walk_timeline import TimedStep
 from robotstadium.representations import SensorFrame
 
 GRAVITY_MPS2 = 9.81
@@ -29,72 +28,76 @@ GRAVITY_MPS2 = 9.81
 @dataclass(frozen=True)
 class StepAdjustConfig:
     enabled: bool = True
-    gain: float = 1.0  # landing shift per metre of capture-point error
+    # Landing shift per metre of capture-point error. Walking at 0.32 m/s, 2.0 N*s shoves from 40
+    # seeded directions: 25 of 40 stood without any shift, 30 at gain 1, 31 at 1.5, 30 at 2. Two
+    # other reactions measured worse and are not here: landing at once when the body falls over
+    # the support foot (27 of 40), and giving the CoM plan the measured velocity (26 of 40).
+    gain: float = 1.5
     # The gait's own rocking stays inside these (2 m walks at 0.3 m/s: forward p95 5 cm, the
     # heel strikes rock the pitch; sideways p95 1.3 cm, max 1.8 cm)
-    dead_band_forward_m: float = 0.05
-    dead_band_side_m: float = 0.02
+    dead_band_forward_m: float = 0.08
+    dead_band_side_m: float = 0.03
     max_forward_m: float = 0.08  # beyond the planned landing, in the walk frame
     max_backward_m: float = 0.06
     max_outward_m: float = 0.08  # away from the support foot
     min_width_m: float = 0.085  # the swing foot never comes nearer the support foot than this
-    latest_phase: float = 0.7  # later in the swing a new landing would jerk the foot: the next step takes it
-    # A body falling over the outer edge of its support foot cannot be caught by the swing foot,
-    # only by the support foot stepping out: the swing then lands within `hurry_s`, and the next
-    # step's double support is cut to `hurry_double_support_s`.
-    hurry: bool = True
-    hurry_s: float = 0.05
-    hurry_double_support_s: float = 0.03
-    rate_filter_s: float = 0.02
+    latest_phase: float = 0.95  # a later change would jerk the foot: the next step takes it
+    bias_filter_s: float = 1.0  # the running mean taken off the acceleration surplus
+    velocity_leak_s: float = 0.5  # the velocity error forgets at this time constant
+
     replan_change_m: float = 0.004  # a landing moved less than this keeps the current plan
 
 
 @dataclass(frozen=True)
 class CaptureError:
-    """The capture point's error against the plan, in the torso's heading frame (m)."""
+    """The capture point's error against the plan, in the torso's heading frame (m), and its parts:
+    the centre of mass's offset (from the tilt) and velocity (from the tilt's rate)."""
 
     forward_m: float = 0.0
     left_m: float = 0.0
+    offset_m: tuple[float, float] = (0.0, 0.0)
+    velocity_mps: tuple[float, float] = (0.0, 0.0)
 
 
 class CapturePointEstimator:
-    """xi error from the torso's tilt (against the commanded lean) and its rate."""
+    """xi error from the torso's tilt (against the commanded lean) and the body's velocity error.
+
+    The velocity error is the accelerometer's horizontal specific force less the plan's own CoM
+    acceleration, integrated with a leak: a shove shows at once as the force it is (the IMU's
+    tilt only follows once the body has begun to rotate), while the gait's own accelerations,
+    which the plan knows, cancel. A slow running mean takes out the sensor's and the model's bias.
+    """
 
     def __init__(self, config: StepAdjustConfig, com_height_m: float, dt_s: float) -> None:
         self.config = config
         self.com_height_m = com_height_m
         self.omega_radps = math.sqrt(GRAVITY_MPS2 / com_height_m)
         self.dt_s = dt_s
-        self.rate = np.zeros(2)
+        self.bias = np.zeros(2)
+        self.velocity = np.zeros(2)
+        self.offset_mean = np.zeros(2)
 
-    def update(self, frame: SensorFrame, pitch_reference_rad: float) -> CaptureError:
-        a = self.dt_s / (self.config.rate_filter_s + self.dt_s)
-        self.rate += a * (np.asarray(frame.gyro_radps[:2], dtype=float) - self.rate)
+    def update(self, frame: SensorFrame, pitch_reference_rad: float, plan_acceleration_mps2: np.ndarray) -> CaptureError:
+        cfg, dt = self.config, self.dt_s
+        roll, pitch = frame.inertial_roll_rad, frame.inertial_pitch_rad
+        cr, sr, cp, sp = math.cos(roll), math.sin(roll), math.cos(pitch), math.sin(pitch)
+        f = np.asarray(frame.accelerometer_mps2, dtype=float)
+        # The specific force in the yaw-free frame (torso orientation Ry(pitch) Rx(roll)).
+        horizontal = np.array([cp * f[0] + sp * sr * f[1] + sp * cr * f[2], cr * f[1] - sr * f[2]])
+        surplus = horizontal - np.asarray(plan_acceleration_mps2, dtype=float)
+        self.bias += dt / cfg.bias_filter_s * (surplus - self.bias)
+        self.velocity += dt * (surplus - self.bias) - dt / cfg.velocity_leak_s * self.velocity
         h, w = self.com_height_m, self.omega_radps
-        roll, pitch = frame.inertial_roll_rad, frame.inertial_pitch_rad - pitch_reference_rad
-        # Torso frame: pitch forward moves the CoM +x, roll (about +x) moves it -y.
-        return CaptureError(h * math.sin(pitch) + h * self.rate[1] / w, -h * math.sin(roll) - h * self.rate[0] / w)
+        tilt = np.array([h * math.sin(pitch - pitch_reference_rad), -h * sr])
+        # the gait's mean lean is not a shove: only the tilt's departure from it counts
+        self.offset_mean += dt / cfg.bias_filter_s * (tilt - self.offset_mean)
+        offset = (float(tilt[0] - self.offset_mean[0]), float(tilt[1] - self.offset_mean[1]))
+        v = (float(self.velocity[0]), float(self.velocity[1]))
+        return CaptureError(offset[0] + v[0] / w, offset[1] + v[1] / w, offset, v)
 
 
 def _beyond(value: float, band: float) -> float:
     return math.copysign(max(0.0, abs(value) - band), value)
-
-
-def falls_over_support(swing_side: str, error: CaptureError, config: StepAdjustConfig) -> bool:
-    """The capture point has left towards the support foot's outside (away from the swing foot)."""
-    sign = 1.0 if swing_side == "left" else -1.0
-    return config.hurry and sign * error.left_m < -config.dead_band_side_m
-
-
-def hurried(step: TimedStep, t_s: float, config: StepAdjustConfig) -> TimedStep | None:
-    """The step re-timed to land within hurry_s at the same swing phase (None: already as soon)."""
-    remaining = step.end_s - t_s
-    if remaining <= config.hurry_s + 1e-9:
-        return None
-    phase = min(0.95, max(0.0, (t_s - step.swing_start_s) / step.single_support_s))
-    single = config.hurry_s / (1.0 - phase)
-    double = (t_s - phase * single) - step.step.start_s
-    return replace(step, double_support_s=double, single_support_s=single)
 
 
 def adjusted_landing(nominal: Pose2D, support: Pose2D, swing_side: str, error: CaptureError,

@@ -25,8 +25,7 @@ from robotstadium.motion.leg_fk import LegKinematics
 from robotstadium.motion.leg_ik import solve_legs
 from robotstadium.motion.poses import STAND_POSE_RAD
 from robotstadium.motion.preview_control import PreviewConfig, PreviewController
-from robotstadium.motion.step_adjust import (CaptureError, CapturePointEstimator, StepAdjustConfig, adjusted_landing,
-                                             falls_over_support, hurried)
+from robotstadium.motion.step_adjust import CaptureError, CapturePointEstimator, StepAdjustConfig, adjusted_landing
 from robotstadium.motion.walk_balance import BalanceConfig, BalanceFeedback
 from robotstadium.motion.walk_timeline import Timeline, TimedStep, TimelineConfig, zmp_point
 from robotstadium.representations import SensorFrame
@@ -44,6 +43,7 @@ class WalkConfig:
     double_support_ratio: float = 0.30  # SPEC 4a: 30 % walked, 15 % fell
     start_hold_s: float = 0.10  # the ZMP waits between the feet while the torso lowers
     start_shift_s: float = 0.25  # the first double support: the CoM moves onto the first support
+    recovery_shift_s: float = 0.08  # the same for a recovery step out of a shoved stance
     torso_height_m: float = 0.305  # below the stand's 0.326 m so that long steps stay reachable
     torso_pitch_rad: float = math.radians(3.0)
     settle_s: float = 0.10  # after the terminal shift, before the walk reports done
@@ -116,9 +116,16 @@ class WalkGenerator:
         self._ref: tuple[Timeline, int, np.ndarray] | None = None  # the ZMP reference, per timeline
 
     # --- requests ---------------------------------------------------------------------------------
-    def start(self, measured_q: np.ndarray, odometry: Pose2D, base_pose_rad: np.ndarray = STAND_POSE_RAD) -> None:
-        """Anchor the walk frame between the measured feet; the CoM starts where it is."""
+    def start(self, measured_q: np.ndarray, odometry: Pose2D, base_pose_rad: np.ndarray = STAND_POSE_RAD,
+              hurry: bool = False) -> None:
+        """Anchor the walk frame between the measured feet; the CoM starts where it is.
+
+        hurry: a recovery step from standing, its foot lifting after `recovery_shift_s` (no hold).
+        """
         cfg = self.config
+        self._hold_s = 0.0 if hurry else cfg.start_hold_s
+        self._shift_s = cfg.recovery_shift_s if hurry else cfg.start_shift_s
+        self._recovering = hurry  # a recovery's steps are quick whatever their size
         soles, com_t = self.kin.soles_and_com(measured_q)
         left_t, right_t = _ground_pose(soles["left"]), _ground_pose(soles["right"])
         mid = fs.interpolate_pose(left_t, right_t, 0.5)  # the walk frame, seen from the torso
@@ -132,7 +139,6 @@ class WalkGenerator:
         self.capture = CapturePointEstimator(cfg.step_adjust, pc.com_height_m, cfg.dt_s)
         self.capture_error = CaptureError()
         self.landings_adjusted = 0
-        self._next_ds_s: float | None = None  # a hurried step's successor starts at once
         self.base_pose = np.array(base_pose_rad, dtype=float)  # arms and head come from it
         self.q = np.array(measured_q, dtype=float)
         self.com_offset = com_t
@@ -154,7 +160,7 @@ class WalkGenerator:
         self._last_sx = 0.0
         self._prev_zmp = com_xy
         self._serial = 0  # counts requests: a plan made before the latest one is out of date
-        self.timeline = self._plan(cfg.start_hold_s, first=True)
+        self.timeline = self._plan(self._hold_s, first=True)
 
     def set_velocity(self, vx_mps: float, vy_mps: float, vtheta_radps: float) -> None:
         self.mode, self.stop_requested = "velocity", False
@@ -216,8 +222,7 @@ class WalkGenerator:
         if first:
             swing = fs.first_swing_side(self._wanted(0, "left", feet["right"], self._walk_target()))
         previous_sx = 0.0 if first else self._last_sx
-        steps, feet, terminal = self._plan_steps(feet, swing, start_s, previous_sx, first, self.config.planned_steps,
-                                                 first_ds_s=None if first else self._next_ds_s)
+        steps, feet, terminal = self._plan_steps(feet, swing, start_s, previous_sx, first, self.config.planned_steps)
         return self._timeline(start_s, steps, feet, terminal, self._prev_zmp)
 
     def _walk_target(self) -> Pose2D | None:
@@ -232,7 +237,7 @@ class WalkGenerator:
         return Timeline(start_s, tuple(steps), initial_zmp, terminal, final, self.config.timeline)
 
     def _plan_steps(self, feet: dict, swing: str, t: float, previous_sx: float, first: bool, count: int,
-                    index0: int = 0, first_ds_s: float | None = None) -> tuple[list[TimedStep], dict, bool]:
+                    index0: int = 0) -> tuple[list[TimedStep], dict, bool]:
         """Up to `count` steps from `feet`, opening with `swing` at time t: (steps, feet after, terminal)."""
         cfg = self.config
         walk_target = self._walk_target()
@@ -246,7 +251,7 @@ class WalkGenerator:
             land = fs.landing(support, swing, size, cfg.limits)
             # Timed by what is asked, not by what this foot may do: a sideways walk's closing step
             # (no side motion of its own) takes as long as the opening one.
-            duration = cfg.step_time_s(wanted)
+            duration = cfg.step_duration_s if self._recovering else cfg.step_time_s(wanted)
             ds, ss = duration * cfg.double_support_ratio, duration * (1.0 - cfg.double_support_ratio)
             if size.is_zero and self._goal_reached(swing, support, walk_target):
                 parallel = land.relative_to(feet[swing])
@@ -254,9 +259,7 @@ class WalkGenerator:
                     terminal = True  # already standing square: no closing step needed
                     break
                 terminal = True
-            step_ds = cfg.start_shift_s if (first and i == 0) else ds
-            if first_ds_s is not None and i == index0:
-                step_ds = first_ds_s
+            step_ds = self._shift_s if (first and i == 0) else ds
             steps.append(TimedStep(fs.Footstep(swing, support, feet[swing], land, size, t), step_ds, ss))
             feet = {**feet, swing: land}
             t += step_ds + ss
@@ -265,10 +268,13 @@ class WalkGenerator:
                 break
         return steps, feet, terminal
 
-    def _adjust_landing(self, frame: SensorFrame, pitch_reference_rad: float) -> None:
+    def _adjust_landing(self, frame: SensorFrame, pitch_reference_rad: float, yaw_rad: float) -> None:
         """During a swing, move its landing by the capture-point error and re-plan the steps after it."""
         cfg = self.config.step_adjust
-        error = self.capture.update(frame, pitch_reference_rad)
+        c, s = math.cos(yaw_rad), math.sin(yaw_rad)
+        plan = self.preview.state[2]  # the plan's CoM acceleration, walk frame -> heading frame
+        error = self.capture.update(frame, pitch_reference_rad,
+                                    np.array([c * plan[0] + s * plan[1], -s * plan[0] + c * plan[1]]))
         self.capture_error = error
         tl = self.timeline
         if not cfg.enabled or not tl.steps:
@@ -276,21 +282,17 @@ class WalkGenerator:
         current = tl.steps[0]
         if not current.swing_start_s <= self.t_s <= current.end_s:
             return
-        phase = (self.t_s - current.swing_start_s) / current.single_support_s
-        st = current.step
-        land = st.swing_to
-        if phase <= cfg.latest_phase:
-            nominal = fs.landing(st.support, st.swing_side, st.size, self.config.limits)
-            land = adjusted_landing(nominal, st.support, st.swing_side, error, cfg)
-        retimed = hurried(current, self.t_s, cfg) if falls_over_support(st.swing_side, error, cfg) else None
-        if retimed is None and float(np.hypot(*(land.xy - st.swing_to.xy))) < cfg.replan_change_m:
+        if (self.t_s - current.swing_start_s) / current.single_support_s > cfg.latest_phase:
             return
-        if retimed is not None:
-            self._next_ds_s = cfg.hurry_double_support_s  # the step-boundary plan keeps it short
-        moved = replace(retimed or current, step=replace(st, swing_to=land))
+        st = current.step
+        nominal = fs.landing(st.support, st.swing_side, st.size, self.config.limits)
+        land = adjusted_landing(nominal, st.support, st.swing_side, error, cfg)
+        if float(np.hypot(*(land.xy - st.swing_to.xy))) < cfg.replan_change_m:
+            return
+        moved = replace(current, step=replace(st, swing_to=land))
         feet = {st.swing_side: land, st.support_side: st.support}
         rest, feet, terminal = self._plan_steps(feet, st.support_side, moved.end_s, st.size.sx_m, False,
-                                                self.config.planned_steps - 1, index0=1, first_ds_s=self._next_ds_s)
+                                                self.config.planned_steps - 1, index0=1)
         if tl.terminal and not rest:
             terminal = True
         self.timeline = self._timeline(tl.start_s, [moved, *rest], feet, terminal, tl.initial_zmp_m)
@@ -337,13 +339,13 @@ class WalkGenerator:
                 self.timeline = self._plan(self.t_s)
             else:
                 self.timeline = replace(tl, steps=(), start_s=self.t_s, initial_zmp_m=self._prev_zmp)
-            self._next_ds_s = None
         elif not tl.steps and (not tl.terminal or self._serial != self._planned_serial):
             # A request during the closing shift: walk on from where the ZMP is now.
             self._prev_zmp = self._reference(tl, 1)[0]
             self.timeline = self._plan(self.t_s)
-        ramp = min(1.0, self.t_s / max(cfg.start_hold_s + cfg.start_shift_s, 1e-6))
-        self._adjust_landing(frame, cfg.torso_pitch_rad * ramp)
+        ramp = min(1.0, self.t_s / max(self._hold_s + self._shift_s, 1e-6))
+        left, right, _, _, _ = self.timeline.feet_at(self.t_s, self.left, self.right)
+        self._adjust_landing(frame, cfg.torso_pitch_rad * ramp, left.theta_rad + 0.5 * fs.wrap_angle(right.theta_rad - left.theta_rad))
         tl = self.timeline
         n = cfg.preview.preview_ticks + 1
         com_xy = self.preview.step(self._reference(tl, n))

@@ -44,11 +44,31 @@ def _push_section(out_dir: Path | None, seed: int, trials: int, log: Callable[[s
 def _getup_section(out_dir: Path | None, seed: int, trials: int, log: Callable[[str], None]) -> dict:
     from robotstadium.tools.motion_bench_getups import bench_getups
 
-    return bench_getups(seed, min(12, trials), log=log)
+    return bench_getups(seed, max(24, trials), log=log)
 
 
-BENCH_SECTIONS: dict[str, Section] = {"walk": _walk_section, "keyframes": _keyframe_section, "pushes": _push_section,
-                                      "getups": _getup_section}
+def _velocity_section(out_dir: Path | None, seed: int, trials: int, log: Callable[[str], None]) -> dict:
+    from robotstadium.tools.motion_bench_velocity import bench_velocities
+
+    return bench_velocities(seed, min(6, trials), log=log)
+
+
+def _push_survival_section(out_dir: Path | None, seed: int, trials: int, log: Callable[[str], None]) -> dict:
+    from robotstadium.tools.motion_bench_push_survival import PushSurvivalConfig, bench_push_survival
+
+    def video_for(kind: str):
+        if out_dir is None:
+            return None
+        from robotstadium.tools.motion_bench_video import Video
+
+        return Video(out_dir / f"push_{kind}.mp4", azimuth_deg=120.0)
+
+    return bench_push_survival(seed, PushSurvivalConfig(trials_per_kind=max(40, trials)), log=log, video_for=video_for)
+
+
+BENCH_SECTIONS: dict[str, Section] = {"walk": _walk_section, "velocity": _velocity_section,
+                                      "keyframes": _keyframe_section, "pushes": _push_section,
+                                      "push_survival": _push_survival_section, "getups": _getup_section}
 
 
 def _clean(value):
