@@ -42,10 +42,11 @@ class PushSurvivalConfig:
 
 
 def push_trial(sim: Simulation, seed: int, impulse_ns: float, angle_rad: float, walking: bool,
-               config: PushSurvivalConfig = PushSurvivalConfig(), video=None) -> bool:
+               config: PushSurvivalConfig = PushSurvivalConfig(), video=None,
+               engine: MotionEngine | None = None) -> bool:
     """True when the robot is still on its feet `after_s` after the shove."""
     frames = sim.reset(seed, [Placement(-1.0, 0.0, 0.0)])
-    engine = MotionEngine()
+    engine = engine or MotionEngine()
     engine.reset(frames[0])
     request = (MotionRequest(kind="walk", vx_mps=WALK_LIMITS.max_forward_mps, request_id=1) if walking
                else MotionRequest(request_id=1))
