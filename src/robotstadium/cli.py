@@ -6,17 +6,12 @@ import sys
 
 import typer
 
+from robotstadium.errors import EXIT_BAD_INPUT, BadInput, fail
+
 app = typer.Typer(add_completion=False, no_args_is_help=True, help="A Nao soccer player and its MuJoCo stadium.")
 
-
-class UsageError(Exception):
-    """Bad input from the user: printed as one line, exit code 2, no traceback."""
-
-
-def fail(message: str) -> None:
-    """Bad input on the command line: a one-line message on stderr, exit code 2."""
-    typer.echo(f"error: {message}", err=True)
-    raise typer.Exit(2)
+#: kept for the command modules that still import it from here
+UsageError = BadInput
 
 
 def _register() -> None:
@@ -45,6 +40,6 @@ def main() -> None:
     _register()
     try:
         app()
-    except (UsageError, ValueError) as exc:
+    except BadInput as exc:  # bad input only: any other exception is a bug and keeps its traceback
         typer.echo(f"error: {exc}", err=True)
-        sys.exit(2)
+        sys.exit(EXIT_BAD_INPUT)

@@ -13,29 +13,30 @@ The player acts on its own estimates only: nothing here imports the stadium.
 from __future__ import annotations
 
 from dataclasses import dataclass, field, replace
-from typing import Sequence
 
 import numpy as np
 
-from robotstadium.behavior.field_player import FieldPlayerBehavior
-from robotstadium.behavior.inputs import BehaviorInputs, RememberedPost
-from robotstadium.field import DEFAULT_FIELD, FieldConfig
+from robotstadium.behavior.inputs import BehaviorInputs
+from robotstadium.behavior.roles import role as registered_role
+from robotstadium.field import DEFAULT_FIELD, FieldConfig, GoalColour
 from robotstadium.localization.ball_filter import BallFilter
-from robotstadium.localization.camera_geometry import camera_ground_offset_m
+from robotstadium.localization.post_triangulator import make_triangulator
 from robotstadium.localization.self_locator import SelfLocator
-from robotstadium.localization.triangulation import LandmarkSighting, carry_sighting, triangulate
-from robotstadium.motion.engine import MotionEngine
-from robotstadium.perception.providers import PerceptionConfig, make_percept_provider
+from robotstadium.motion.engine import EngineConfig, MotionEngine
+from robotstadium.perception.providers import make_percept_provider
+from robotstadium.player_settings import DEFAULT_PLAYER_SETTINGS, PlayerSettings
 from robotstadium.representations import (
-    ActuatorCommand, BallEstimate, MotionRequest, MotionStatus, Odometry, Percepts, RobotPose, SensorFrame,
+    ActuatorCommand, BallEstimate, MotionRequest, MotionStatus, Percepts, RobotPose, SensorFrame,
 )
 
 
 @dataclass(frozen=True)
 class PlayerConfig:
-    attack: str = "yellow"
-    #: who provides the percepts: the real vision by default; an oracle only when a test hands one in
-    perception: PerceptionConfig = field(default_factory=PerceptionConfig)
+    attack: GoalColour = "yellow"
+    #: the automaton it runs: a role of behavior/roles.py
+    role: str = "field_player"
+    #: every stage's configuration; perception is the real vision unless a test hands in an oracle
+    settings: PlayerSettings = field(default_factory=lambda: DEFAULT_PLAYER_SETTINGS)
 
 
 @dataclass(frozen=True)
@@ -50,27 +51,7 @@ class PlayerDebug:
     last_image: np.ndarray | None
     transitions: tuple
     transition_counts: dict
-
-
-def make_triangulator(field: FieldConfig, prior=lambda: None):
-    """E2's triangulation: the remembered posts, carried to now by odometry, -> field pose.
-
-    Bearings are taken from the camera's point on the ground (it moves with the head), and the
-    self-locator's pose, when it has one, picks between the two poses that fit two bearings and
-    one distance equally well."""
-
-    def triangulator(posts: Sequence[RememberedPost], colour: str, odometry_now: Odometry) -> RobotPose | None:
-        sightings = []
-        for post in posts:
-            x, y = field.goal_posts(colour)[post.side]
-            viewpoint = camera_ground_offset_m(post.head_yaw_rad, post.head_pitch_rad)
-            seen = LandmarkSighting(x, y, post.bearing_rad, post.distance_m, viewpoint_xy_m=viewpoint)
-            sightings.append(carry_sighting(seen, post.odometry, odometry_now))
-        guess = prior()
-        result = triangulate(sightings, prior=guess if guess is not None and guess.valid else None, field=field)
-        return None if result is None else result.pose
-
-    return triangulator
+    role: str | None = None  # the registered role whose table the state and the events belong to
 
 
 class Player:
@@ -80,13 +61,18 @@ class Player:
         another provider (an oracle, for testing the behavior in isolation)."""
         self.config = config
         self.field = field
+        self.settings = settings = config.settings
+        perception = settings.perception
         if perceptor is not None:
-            config = replace(config, perception=PerceptionConfig(provider="oracle"))
-        self.perceptor = make_percept_provider(config.perception, oracle=perceptor)
-        self.self_locator = SelfLocator(field_config=field)
-        self.ball_filter = BallFilter()
-        self.behavior = FieldPlayerBehavior(field=field, triangulator=make_triangulator(field, lambda: self.pose))
-        self.motion = MotionEngine()
+            perception = replace(perception, provider="oracle")
+        self.perceptor = make_percept_provider(perception, oracle=perceptor)
+        loc = settings.localization
+        self.self_locator = SelfLocator(loc.self_locator, field_config=field)
+        self.ball_filter = BallFilter(loc.ball_filter)
+        self.role_spec = registered_role(config.role)
+        self.behavior = self.role_spec.build(settings.role_config(config.role), field,
+                                        make_triangulator(field, lambda: self.pose, loc.triangulation), 0.0)
+        self.motion = MotionEngine(EngineConfig(walk=settings.motion.walk))
         self.status = MotionStatus(motion="stand", done=True)
         self.pose = self.self_locator.pose
         self.ball = BallEstimate(0.0, 0.0)
@@ -116,7 +102,7 @@ class Player:
         return replace(command, cameras=(request.head.camera,), send=self.outgoing(frame))
 
     def decide(self, frame: SensorFrame, inputs: BehaviorInputs) -> MotionRequest:
-        """The paper's single-player automaton; a team player puts the game state above it."""
+        """The role's automaton alone (the paper's single player); a team player puts the game state above it."""
         request, _events = self.behavior.step(inputs)
         return request
 
@@ -126,7 +112,7 @@ class Player:
     @property
     def debug(self) -> PlayerDebug:
         return PlayerDebug(self.behavior.state, self.status.motion, self.pose, self.ball, self.percepts,
-                           self.last_image, self.behavior.log, dict(self.behavior.counts))
+                           self.last_image, self.behavior.log, dict(self.behavior.counts), self.role_spec.name)
 
 
 __all__ = ["Player", "PlayerConfig", "PlayerDebug"]

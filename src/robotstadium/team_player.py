@@ -16,33 +16,24 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field, replace
 
-from robotstadium.behavior.field_player import FieldPlayerBehavior
-from robotstadium.behavior.field_player_config import DEFAULT_FIELD_PLAYER
 from robotstadium.behavior.inputs import BehaviorInputs
+from robotstadium.behavior.roles import ROLES
 from robotstadium.behavior.walk_control import WalkControlConfig, walk_velocities
+from robotstadium.field import DEFAULT_FIELD, FieldConfig
 from robotstadium.gamecontroller.game_state_layer import GameStateBehavior, GameStateLayerConfig, KickOffPositions
 from robotstadium.gamecontroller.team_message import RoleIntent, TeamMessage, TeamMessageReceiver, encode_team_message
 from robotstadium.gamecontroller.tracker import GameStateTracker, TrackerConfig
 from robotstadium.motion.get_up import motion_for
 from robotstadium.motion.keyframes import MOTIONS_DIR
-from robotstadium.player import Player, PlayerConfig, make_triangulator
+from robotstadium.localization.post_triangulator import make_triangulator
+from robotstadium.player import Player, PlayerConfig
+from robotstadium.player_settings import DEFAULT_PLAYER_SETTINGS, PlayerSettings
 from robotstadium.representations import HeadRequest, MotionRequest, RobotPose, SensorFrame
 from robotstadium.team_roles import (
-    RoleClaim, RoleConfig, choose_striker, claims_from_messages, support_target, team_ball, time_to_ball_s,
+    CAUTIOUS_WALK, RoleClaim, RoleConfig, choose_striker, claims_from_messages, support_target, team_ball, time_to_ball_s,
 )
 from robotstadium import team_setup
 
-try:  # a colleague's automaton; without it the goalkeeper plays the field player's
-    from robotstadium.behavior.goalkeeper import GoalkeeperBehavior
-    from robotstadium.behavior.goalkeeper_config import DEFAULT_GOALKEEPER
-except ImportError:  # pragma: no cover - depends on the checkout
-    GoalkeeperBehavior = DEFAULT_GOALKEEPER = None
-
-#: slow and turn-then-walk: the walk falls at >= 0.30 m/s and in fast curves (SPEC 4a)
-CAUTIOUS_WALK = replace(WalkControlConfig(), max_vx_mps=0.15, max_vy_mps=0.05, max_vtheta_radps=0.45,
-                        turn_gain_per_s=0.8, walk_heading_gate_rad=math.radians(25.0))
-#: the role automata walk as cautiously in a match: a fall costs a removal while get-ups are weak
-MATCH_FIELD_PLAYER = replace(DEFAULT_FIELD_PLAYER, walk=CAUTIOUS_WALK)
 #: the supporter's own kick-off spot on the side it walks in from, so READY's walk is short
 KICK_OFF_SPOTS = KickOffPositions(supporter_own_kick_off=(-1.0, -0.9, 0.0))
 
@@ -85,10 +76,12 @@ class TeamPlayerConfig:
 
 
 class TeamPlayer(Player):
-    def __init__(self, config: TeamPlayerConfig) -> None:
+    def __init__(self, config: TeamPlayerConfig, settings: PlayerSettings = DEFAULT_PLAYER_SETTINGS,
+                 field: FieldConfig = DEFAULT_FIELD) -> None:
         self.team_config = config
-        self.is_goalkeeper = config.player_number == config.goalkeeper_number and GoalkeeperBehavior is not None
-        super().__init__(PlayerConfig(attack="yellow" if config.team_index == 0 else "blue"))
+        self.is_goalkeeper = config.player_number == config.goalkeeper_number
+        super().__init__(PlayerConfig(attack="yellow" if config.team_index == 0 else "blue", settings=settings),
+                         field=field)
         c = config
         reentry = team_setup.reentry_point(c.player_number)
         self.layer = GameStateBehavior(GameStateLayerConfig(
@@ -113,11 +106,13 @@ class TeamPlayer(Player):
 
     def _new_automata(self, time_s: float) -> None:
         """Every return to play starts the role's automaton afresh (its memories are stale)."""
-        self.behavior = FieldPlayerBehavior(MATCH_FIELD_PLAYER, field=self.field,
-                                            triangulator=make_triangulator(self.field), start_time_s=time_s)
+        walk = self.team_config.walk
+        striker = replace(self.settings.role_config("field_player"), walk=walk)
+        self.behavior = ROLES["field_player"].build(striker, self.field, make_triangulator(self.field, config=self.settings.localization.triangulation), time_s)
         if self.is_goalkeeper:
-            keeper = replace(DEFAULT_GOALKEEPER, common=replace(DEFAULT_GOALKEEPER.common, walk=CAUTIOUS_WALK))
-            self.goalkeeper = GoalkeeperBehavior(keeper, field=self.field, start_time_s=time_s)
+            keeper = self.settings.role_config("goalkeeper")
+            keeper = replace(keeper, common=replace(keeper.common, walk=walk))
+            self.goalkeeper = ROLES["goalkeeper"].build(keeper, self.field, None, time_s)
 
     def _put_at(self, pose: tuple[float, float, float]) -> None:
         c = self.team_config

@@ -11,9 +11,10 @@ player is its own striker: the paper's single-player automaton.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field, replace
 from typing import Iterable
 
+from robotstadium.behavior.walk_control import WalkControlConfig
 from robotstadium.gamecontroller.team_message import RoleIntent, TeamMessage
 from robotstadium.representations import BallEstimate, RobotPose
 
@@ -31,6 +32,21 @@ class RoleConfig:
     support_max_abs_x_m: float = 2.5
     support_max_abs_y_m: float = 1.6
     team_ball_max_age_s: float = 3.0  # a teammate's ball this fresh stands in for our own
+
+
+#: slow and turn-then-walk: the walk falls at >= 0.30 m/s and in fast curves (SPEC 4a)
+CAUTIOUS_WALK = replace(WalkControlConfig(), max_vx_mps=0.15, max_vy_mps=0.05, max_vtheta_radps=0.45,
+                        turn_gain_per_s=0.8, walk_heading_gate_rad=math.radians(25.0))
+
+
+@dataclass(frozen=True)
+class TeamTuning:
+    """What the match player tunes above the role automata (configuration key behavior.team)."""
+
+    #: the role automata and the layer's own walks are this cautious in a match: a fall costs a
+    #: removal while get-ups are weak
+    walk: WalkControlConfig = field(default_factory=lambda: CAUTIOUS_WALK)
+    roles: RoleConfig = field(default_factory=RoleConfig)
 
 
 @dataclass(frozen=True)

@@ -7,7 +7,7 @@ from pathlib import Path
 
 import typer
 
-from robotstadium.cli import fail as _fail
+from robotstadium.errors import fail as _fail, report_bad_input_in
 
 from robotstadium.behavior.diagram import FORMATS, render
 from robotstadium.behavior.fsm import AutomatonTable
@@ -48,3 +48,4 @@ def fsm(
 
 def register(app: typer.Typer) -> None:
     app.command("fsm")(fsm)
+    report_bad_input_in(app)

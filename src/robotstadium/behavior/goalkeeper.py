@@ -1,4 +1,4 @@
-"""The goalkeeper (issue 6 item 6): its table (goalkeeper_table.py) run by the shared tick.
+"""The goalkeeper: its table (goalkeeper_table.py) run by the shared tick.
 
 It stays in its goal area, stands on the line between the ball and its goal centre, side-steps
 to block a shot (a fast ball whose path crosses the goal mouth, from the ball filter's velocity)
@@ -49,40 +49,55 @@ def shot_on_goal(s: Situation, c: GoalkeeperConfig, field: FieldConfig) -> dict 
     return {"ball_speed_mps": round(math.hypot(vx, vy), 3), "cross_y_m": round(y_m, 3), "cross_in_s": round(time_s, 3)}
 
 
+def _leave_g1(s: Situation, m: BehaviorMemory, c: GoalkeeperConfig, field: FieldConfig) -> Fired | None:
+    if ball_seen_in_state(s):
+        return "K2", ball_cause(s)
+    if pass_done(s, m, c.common):
+        return "K1", {"sweep_index": s.motion.sweep_index}
+    return None
+
+
+def _leave_guard_or_clear(s: Situation, m: BehaviorMemory, c: GoalkeeperConfig, field: FieldConfig) -> Fired | None:
+    """G2 (guard) and G4 (clear) share their exits: the ball lost, a shot, the ball in or out of the area."""
+    own = own_colour(s.attack_colour)
+    if s.ball_rel is None or s.ball_age_s > c.ball_lost_s:
+        return "K3", ball_cause(s)
+    shot = shot_on_goal(s, c, field)
+    if shot:
+        return "K4", shot
+    inside = s.ball_field is not None and in_goal_area(s.ball_field, field, own, c.area_entry_margin_m)
+    if s.state == "G2" and inside:
+        return "K6", ball_cause(s)
+    if s.state == "G4" and s.ball_field is not None and not in_goal_area(s.ball_field, field, own,
+                                                                         c.area_exit_margin_m):
+        return "K7", {**ball_cause(s), "reason": "out_of_area"}
+    if s.state == "G4" and m.phase == "kick" and s.motion_finished(m.request_id) and s.phase_time_s > 0.05:
+        return "K7", {**ball_cause(s), "reason": "kicked", "foot": m.kick_foot}
+    return None
+
+
+def _leave_g3(s: Situation, m: BehaviorMemory, c: GoalkeeperConfig, field: FieldConfig) -> Fired | None:
+    speed = math.hypot(*s.ball_velocity_mps)
+    if speed < c.stopped_speed_mps or s.time_in_state_s > c.block_timeout_s or not shot_on_goal(s, c, field):
+        return "K5", {**ball_cause(s), "ball_speed_mps": round(speed, 3)}
+    return None
+
+
+def _leave_g5(s: Situation, m: BehaviorMemory, c: GoalkeeperConfig, field: FieldConfig) -> Fired | None:
+    cause = stood_up_cause(s, m, c.common)
+    return ("K9", cause) if cause else None
+
+
+#: state -> the guard that decides when to leave it (a fall is checked above all of them)
+GUARDS = {"G1": _leave_g1, "G2": _leave_guard_or_clear, "G3": _leave_g3, "G4": _leave_guard_or_clear,
+          "G5": _leave_g5}
+
+
 def decide(s: Situation, m: BehaviorMemory, c: GoalkeeperConfig, field: FieldConfig) -> Fired | None:
     cause = fallen_cause(s, m, c.common, getting_up=s.state == "G5")
     if cause:
         return "K8", cause
-    own = own_colour(s.attack_colour)
-    lost = s.ball_rel is None or s.ball_age_s > c.ball_lost_s
-    if s.state == "G1":
-        if ball_seen_in_state(s):
-            return "K2", ball_cause(s)
-        if pass_done(s, m, c.common):
-            return "K1", {"sweep_index": s.motion.sweep_index}
-    elif s.state in ("G2", "G4"):
-        if lost:
-            return "K3", ball_cause(s)
-        shot = shot_on_goal(s, c, field)
-        if shot:
-            return "K4", shot
-        inside = s.ball_field is not None and in_goal_area(s.ball_field, field, own, c.area_entry_margin_m)
-        if s.state == "G2" and inside:
-            return "K6", ball_cause(s)
-        if s.state == "G4" and s.ball_field is not None and not in_goal_area(s.ball_field, field, own,
-                                                                             c.area_exit_margin_m):
-            return "K7", {**ball_cause(s), "reason": "out_of_area"}
-        if s.state == "G4" and m.phase == "kick" and s.motion_finished(m.request_id) and s.phase_time_s > 0.05:
-            return "K7", {**ball_cause(s), "reason": "kicked", "foot": m.kick_foot}
-    elif s.state == "G3":
-        speed = math.hypot(*s.ball_velocity_mps)
-        if speed < c.stopped_speed_mps or s.time_in_state_s > c.block_timeout_s or not shot_on_goal(s, c, field):
-            return "K5", {**ball_cause(s), "ball_speed_mps": round(speed, 3)}
-    elif s.state == "G5":
-        cause = stood_up_cause(s, m, c.common)
-        if cause:
-            return "K9", cause
-    return None
+    return GUARDS[s.state](s, m, c, field)
 
 
 # --- entry and actions ---------------------------------------------------------------------------
@@ -108,37 +123,63 @@ def _walk_to(s: Situation, spot: tuple[float, float], face: float, c: Goalkeeper
     return walk(s, m, vx, vy, vth, look, c.common.walk)
 
 
-def act(s: Situation, m: BehaviorMemory, c: GoalkeeperConfig, field: FieldConfig) -> MotionRequest:
+def _act_g1(s: Situation, m: BehaviorMemory, c: GoalkeeperConfig, field: FieldConfig) -> MotionRequest:
     own = own_colour(s.attack_colour)
-    cc = c.common
-    if s.state == "G5":
-        return MotionRequest("get_up", head=LEVEL_HEAD, request_id=m.request_id)
-    if s.state == "G1":
-        sweep = head.sweep(cc.ball_sweep_pitch_rad)
-        if s.pose is not None and not in_goal_area((s.pose.x_m, s.pose.y_m), field, own, 0.0):
-            return _walk_to(s, guard_spot(None, field, own, c), 0.0, c, sweep, m)  # back into the area
-        return MotionRequest("stand", head=sweep, request_id=m.request_id)
-    look = head.follow_ball(s, m, cc)
-    if s.pose is None or s.ball_rel is None:
+    sweep = head.sweep(c.common.ball_sweep_pitch_rad)
+    if s.pose is not None and not in_goal_area((s.pose.x_m, s.pose.y_m), field, own, 0.0):
+        return _walk_to(s, guard_spot(None, field, own, c), 0.0, c, sweep, m)  # back into the area
+    return MotionRequest("stand", head=sweep, request_id=m.request_id)
+
+
+def _act_g2(s: Situation, m: BehaviorMemory, c: GoalkeeperConfig, field: FieldConfig, look) -> MotionRequest:
+    face = math.atan2(s.ball_rel[1], s.ball_rel[0])
+    return _walk_to(s, guard_spot(s.ball_field, field, own_colour(s.attack_colour), c), face, c, look, m)
+
+
+def _act_g3(s: Situation, m: BehaviorMemory, c: GoalkeeperConfig, field: FieldConfig, look) -> MotionRequest:
+    # Side-step to where the ball will cross the keeper's own line (no dive in the motion set).
+    crossing = predict_crossing(s.ball_field, s.ball_velocity_mps, s.pose.x_m, c)
+    if crossing is None:
         return MotionRequest("stand", head=look, request_id=m.request_id)
-    if s.state == "G2":
-        face = math.atan2(s.ball_rel[1], s.ball_rel[0])
-        return _walk_to(s, guard_spot(s.ball_field, field, own, c), face, c, look, m)
-    if s.state == "G3":
-        # Side-step to where the ball will cross the keeper's own line (no dive in the motion set).
-        crossing = predict_crossing(s.ball_field, s.ball_velocity_mps, s.pose.x_m, c)
-        if crossing is None:
-            return MotionRequest("stand", head=look, request_id=m.request_id)
-        y_max = field.post_centre_y_m
-        lateral = field_to_robot(s.pose, s.pose.x_m, min(max(crossing[0], -y_max), y_max))[1]
-        vy = max(-c.block_vy_mps, min(c.block_vy_mps, cc.walk.position_gain_per_s * 3.0 * lateral))
-        return walk(s, m, 0.0, vy, 0.0, look, c.common.walk)
-    # G4: step to the ball and kick it towards the opponents' goal, away from one's own.
+    y_max = field.post_centre_y_m
+    lateral = field_to_robot(s.pose, s.pose.x_m, min(max(crossing[0], -y_max), y_max))[1]
+    vy = max(-c.block_vy_mps, min(c.block_vy_mps, c.common.walk.position_gain_per_s * 3.0 * lateral))
+    return walk(s, m, 0.0, vy, 0.0, look, c.common.walk)
+
+
+def _act_g4(s: Situation, m: BehaviorMemory, c: GoalkeeperConfig, field: FieldConfig, look) -> MotionRequest:
+    # Step to the ball and kick it towards the opponents' goal, away from one's own.
+    cc = c.common
     if m.phase == "approach" and kick_plan.positioned(s, m, cc, field) is not None:
         m.start_phase("kick", s.time_s)
     if m.phase == "kick":
         return kick_request(s, m, cc)
     return step_to_kick(s, m, cc, field)
+
+
+def _act_g5(s: Situation, m: BehaviorMemory, c: GoalkeeperConfig, field: FieldConfig) -> MotionRequest:
+    return MotionRequest("get_up", head=LEVEL_HEAD, request_id=m.request_id)
+
+
+def _following_ball(action):
+    """G2-G4 keep the ball in view, and stand while the pose or the ball is unknown."""
+
+    def act_state(s: Situation, m: BehaviorMemory, c: GoalkeeperConfig, field: FieldConfig) -> MotionRequest:
+        look = head.follow_ball(s, m, c.common)
+        if s.pose is None or s.ball_rel is None:
+            return MotionRequest("stand", head=look, request_id=m.request_id)
+        return action(s, m, c, field, look)
+
+    return act_state
+
+
+#: state -> the action that gives its MotionRequest
+ACTIONS = {"G1": _act_g1, "G2": _following_ball(_act_g2), "G3": _following_ball(_act_g3),
+           "G4": _following_ball(_act_g4), "G5": _act_g5}
+
+
+def act(s: Situation, m: BehaviorMemory, c: GoalkeeperConfig, field: FieldConfig) -> MotionRequest:
+    return ACTIONS[s.state](s, m, c, field)
 
 
 class GoalkeeperBehavior(TableBehavior):

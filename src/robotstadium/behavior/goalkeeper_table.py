@@ -1,4 +1,4 @@
-"""The goalkeeper's automaton as data (issue 6 item 6), in the style of the paper's Table I.
+"""The goalkeeper's automaton as data, in the style of the paper's Table I.
 
 The paper leaves the goalkeeper to future work; this table is the project's own design *(choice)*.
 States are G1..G5 and events K1..K9 so that they are never confused with the field player's

@@ -51,20 +51,9 @@ Triangulator = Callable[[tuple[RememberedPost, ...], GoalColour, Odometry], Robo
 
 
 def localization_triangulator(field: FieldConfig = DEFAULT_FIELD) -> Triangulator:
-    """E2's default: the remembered posts handed to the localisation module, which knows how to
-    carry a sighting to the present and resect a pose from it. The only place the two meet."""
+    """E2's default: the localisation module's triangulation of the remembered posts, the only
+    place the two meet (localization/post_triangulator.py)."""
     # Imported when built, not at module load: the behavior's tables and diagrams need no numpy.
-    from robotstadium.localization.camera_geometry import camera_ground_offset_m
-    from robotstadium.localization.triangulation import LandmarkSighting, carry_sighting, triangulate
+    from robotstadium.localization.post_triangulator import make_triangulator
 
-    def run(posts: tuple[RememberedPost, ...], colour: GoalColour, odometry_now: Odometry) -> RobotPose | None:
-        sightings = []
-        for post in posts:
-            x_m, y_m = field.goal_posts(colour)[post.side]
-            viewpoint = camera_ground_offset_m(post.head_yaw_rad, post.head_pitch_rad)
-            seen = LandmarkSighting(x_m, y_m, post.bearing_rad, post.distance_m, viewpoint)
-            sightings.append(carry_sighting(seen, post.odometry, odometry_now))
-        result = triangulate(sightings, field=field)
-        return result.pose if result is not None else None
-
-    return run
+    return make_triangulator(field)

@@ -30,11 +30,20 @@ def _worker(conn, factory: PlayerFactory, descriptions: list) -> None:
             message = conn.recv()
             if message is None:
                 return
+            if message == "errors":
+                conn.send(("ok", [player_error(p) for p in players]))
+                continue
             conn.send(("ok", [p.step(f) for p, f in zip(players, message)]))
     except (EOFError, KeyboardInterrupt):
         return
     except Exception:  # the main process re-raises it with the worker's traceback
         conn.send(("error", traceback.format_exc()))
+
+
+def player_error(player) -> dict | None:
+    """What a guarded player (player_registry.CrashGuard) recorded when it raised, else None."""
+    error = getattr(player, "error", None)
+    return None if error is None else {"error": error, "time_s": getattr(player, "error_time_s", None)}
 
 
 class BrainPool:
@@ -82,6 +91,14 @@ class BrainPool:
         for _, conn, _ in self._workers:
             commands.extend(self._receive(conn))
         return commands
+
+    def errors(self) -> list[dict | None]:
+        """Per robot, in order: the exception its player raised and when, or None."""
+        out = [player_error(p) for p in self.local]
+        for _, conn, _ in self._workers:
+            conn.send("errors")
+            out.extend(self._receive(conn))
+        return out
 
     def close(self) -> None:
         for proc, conn, _ in self._workers:

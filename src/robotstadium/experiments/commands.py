@@ -11,7 +11,7 @@ from typing import Optional
 
 import typer
 
-from robotstadium.cli import fail as _fail
+from robotstadium.errors import fail as _fail, report_bad_input_in
 
 
 def _floats(text: str, count: int, name: str) -> tuple[float, ...]:
@@ -24,6 +24,13 @@ def _floats(text: str, count: int, name: str) -> tuple[float, ...]:
     return values
 
 
+def check_player_spec(spec: str, option: str, context) -> None:
+    """Bad player specs exit 2 before anything starts: the factory is loaded and called once."""
+    from robotstadium.player_registry import build_player
+
+    build_player(spec, context, option)
+
+
 def run(
     seed: int = typer.Option(0, "--seed", help="draws robot and ball positions when not given"),
     robot: Optional[str] = typer.Option(None, "--robot", help="X,Y,DEG: robot position (m) and heading (deg)"),
@@ -33,6 +40,7 @@ def run(
     move_ball_every: Optional[float] = typer.Option(None, "--move-ball-every", help="move the ball every S s"),
     push_every: Optional[float] = typer.Option(None, "--push-every", help="shove the robot every S s"),
     attack: str = typer.Option("yellow", "--attack", help="yellow|blue: the goal to score in"),
+    player: str = typer.Option("paper", "--player", help="NAME (registered) or MODULE:FACTORY: the robot's software"),
     out: Optional[Path] = typer.Option(None, "--out", help="folder for video, trace, plot, summary"),
     no_video: bool = typer.Option(False, "--no-video", help="skip the video"),
     json_out: bool = typer.Option(False, "--json", help="print the summary as JSON on the last line"),
@@ -40,7 +48,7 @@ def run(
     """Play the paper's experiment: one robot scores from any start, until a goal or the time limit."""
     from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
 
-    from robotstadium.experiments.episode import EpisodeConfig, run_episode, validate
+    from robotstadium.experiments.episode import EpisodeConfig, episode_context, run_episode, validate
 
     robot_pose = None
     if robot is not None:
@@ -50,11 +58,9 @@ def run(
     out_dir = out or Path("runs") / time.strftime("%Y%m%d-%H%M%S")
     cfg = EpisodeConfig(seed=seed, robot_pose=robot_pose, ball_xy_m=ball_xy, start_fallen=start_fallen,
                         time_limit_s=time_limit, move_ball_every_s=move_ball_every, push_every_s=push_every,
-                        attack=attack, video=not no_video, out_dir=out_dir)
-    try:
-        validate(cfg)
-    except ValueError as exc:
-        _fail(str(exc))
+                        attack=attack, video=not no_video, out_dir=out_dir, player=player)
+    validate(cfg)
+    check_player_spec(player, "--player", episode_context(cfg))
     try:
         with Progress(TextColumn("[bold]run"), BarColumn(), TextColumn("{task.completed:.0f}/{task.total:.0f} s sim"),
                       TimeElapsedColumn(), transient=True, console=__import__("rich.console").console.Console(stderr=True)) as bar:
@@ -63,6 +69,8 @@ def run(
     except KeyboardInterrupt:
         typer.echo(f"interrupted: what was written so far is in {out_dir}", err=True)
         raise typer.Exit(130)
+    if summary.get("error"):
+        typer.echo(f"the player failed: {summary['error']}", err=True)
     typer.echo(f"{summary['outcome']} after {summary['sim_time_s']} s simulated ({summary['wall_time_s']} s wall); "
                f"falls {summary['falls']}, get-ups {summary['get_ups']}, ball moves {summary['ball_moves']}; "
                f"files in {out_dir}")
@@ -78,6 +86,7 @@ def eval_command(
     resume: bool = typer.Option(False, "--resume", help="go on from the episodes already stored in --out"),
     out: Path = typer.Option(Path("runs/eval"), "--out"),
     time_limit: float = typer.Option(180.0, "--time-limit", help="simulated seconds per episode"),
+    player: str = typer.Option("paper", "--player", help="NAME (registered) or MODULE:FACTORY: the robot's software"),
     json_out: bool = typer.Option(False, "--json"),
 ) -> None:
     """Many seeded episodes in parallel: goal rate, time to goal, falls, transition coverage."""
@@ -91,8 +100,11 @@ def eval_command(
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
     from rich.table import Table
 
+    from robotstadium.experiments.episode import EpisodeConfig, episode_context
     from robotstadium.experiments.evaluation import evaluate, save_plots
 
+    base = EpisodeConfig(player=player)
+    check_player_spec(player, "--player", episode_context(base))
     console = Console(stderr=True)
     collected: dict[int, dict] = {}
     try:
@@ -104,11 +116,12 @@ def eval_command(
                 collected[e] = s
                 bar.update(task, completed=len(collected), goals=sum(1 for v in collected.values() if v.get("outcome") == "goal"))
 
-            result = evaluate(episodes, jobs, seed, disturb, out, resume, time_limit, on_result)
+            result = evaluate(episodes, jobs, seed, disturb, out, resume, time_limit, on_result, base)
     except KeyboardInterrupt:
         typer.echo(f"interrupted: {len(collected)} finished episodes are stored in {out} (use --resume)", err=True)
         raise typer.Exit(130)
     save_plots(out, list(collected.values()))
+    result["player"] = player
     (out / "summary.json").write_text(json.dumps(result, indent=2) + "\n")
     table = Table(title=f"{result['episodes']} episodes")
     for key in ("goal_rate", "time_to_goal_s_median", "time_to_goal_s_p90", "falls_per_episode", "wall_time_s"):
@@ -131,6 +144,8 @@ def match(
     camera_fps: float = typer.Option(15.0, "--camera-fps", help="frames per second per robot (1..30)"),
     brain_processes: Optional[int] = typer.Option(
         None, "--brain-processes", help="worker processes for the robots' software (default: one per spare core)"),
+    team_a: str = typer.Option("team", "--team-a", help="NAME or MODULE:FACTORY: the cyan team's software"),
+    team_b: str = typer.Option("team", "--team-b", help="NAME or MODULE:FACTORY: the magenta team's software"),
     json_out: bool = typer.Option(False, "--json"),
 ) -> None:
     """Two teams of three (cyan against magenta), refereed by the simulated GameController."""
@@ -148,10 +163,14 @@ def match(
     from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
 
     from robotstadium.experiments.match import MatchConfig, run_match
+    from robotstadium.player_interface import PlayerContext
 
+    for option, spec in (("--team-a", team_a), ("--team-b", team_b)):
+        check_player_spec(spec, option, PlayerContext(team_number=1, players_per_team=players_per_team))
     out_dir = out or Path("runs") / ("match-" + time.strftime("%Y%m%d-%H%M%S"))
     cfg = MatchConfig(half_s=half_s, seed=seed, video=not no_video, out_dir=out_dir,
-                      players_per_team=players_per_team, camera_fps=camera_fps, brain_processes=brain_processes)
+                      players_per_team=players_per_team, camera_fps=camera_fps, brain_processes=brain_processes,
+                      teams=(team_a, team_b))
     total = 2 * half_s + 70.0  # two halves, and INITIAL, READY, SET before each
     try:
         with Progress(TextColumn("[bold]match"), BarColumn(), TextColumn("{task.fields[score]}  {task.completed:.0f} s sim"),
@@ -166,6 +185,8 @@ def match(
     except KeyboardInterrupt:
         typer.echo(f"interrupted: events and score so far are in {out_dir}", err=True)
         raise typer.Exit(130)
+    for robot, failure in summary.get("player_errors", {}).items():
+        typer.echo(f"robot {robot}'s player failed at {failure['time_s']} s: {failure['error']}", err=True)
     typer.echo(f"{'completed' if summary['completed'] else 'stopped'}: cyan {summary['score'][0]} : "
                f"{summary['score'][1]} magenta after {summary['sim_time_s']} s simulated, rtf {summary['rtf']}; files in {out_dir}")
     if json_out:
@@ -176,3 +197,4 @@ def register(app: typer.Typer) -> None:
     app.command()(run)
     app.command("eval")(eval_command)
     app.command()(match)
+    report_bad_input_in(app)

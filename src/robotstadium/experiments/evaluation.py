@@ -10,21 +10,31 @@ import json
 import math
 import sqlite3
 import time
+from dataclasses import replace
 from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 from pathlib import Path
 from typing import Callable
 
 import numpy as np
 
-from robotstadium.experiments.episode import EpisodeConfig
+from robotstadium.experiments.episode_config import EpisodeConfig
 
 CSV_FIELDS = ("episode", "seed", "outcome", "scored", "time_to_goal_s", "sim_time_s", "wall_time_s", "falls",
               "get_ups", "ball_moves", "localization_error_m_median", "transition_counts", "start")
 
 
-def episode_config(base_seed: int, episode: int, disturb: bool, time_limit_s: float) -> EpisodeConfig:
-    return EpisodeConfig(seed=base_seed * 100_003 + episode, time_limit_s=time_limit_s, video=False,
-                         move_ball_every_s=20.0 if disturb else None, push_every_s=30.0 if disturb else None)
+#: --disturb: the ball moved every this many seconds, and a shove every this many
+DISTURB_BALL_MOVE_EVERY_S = 20.0
+DISTURB_PUSH_EVERY_S = 30.0
+
+
+def episode_config(base_seed: int, episode: int, disturb: bool, time_limit_s: float,
+                   base: EpisodeConfig | None = None) -> EpisodeConfig:
+    """Episode `episode`'s configuration: `base` (player, settings, margins) with its own seed."""
+    return replace(base or EpisodeConfig(), seed=base_seed * 100_003 + episode, time_limit_s=time_limit_s,
+                   video=False, out_dir=None,
+                   move_ball_every_s=DISTURB_BALL_MOVE_EVERY_S if disturb else None,
+                   push_every_s=DISTURB_PUSH_EVERY_S if disturb else None)
 
 
 def _run_one(args: tuple[int, EpisodeConfig]) -> tuple[int, dict]:
@@ -65,13 +75,14 @@ class ResultStore:
 
 
 def evaluate(episodes: int, jobs: int, seed: int, disturb: bool, out_dir: Path, resume: bool, time_limit_s: float,
-             on_result: Callable[[int, dict], None] | None = None) -> dict:
+             on_result: Callable[[int, dict], None] | None = None, base: EpisodeConfig | None = None) -> dict:
+    """`base` carries what every episode shares beyond the seed: the player and its settings."""
     wall0 = time.perf_counter()
     store = ResultStore(out_dir)
     results = store.done() if resume else {}
     if not resume and results == {} and store.csv_path.exists():
         store.csv_path.unlink()
-    todo = [(e, episode_config(seed, e, disturb, time_limit_s)) for e in range(episodes) if e not in results]
+    todo = [(e, episode_config(seed, e, disturb, time_limit_s, base)) for e in range(episodes) if e not in results]
     for e, s in results.items():
         if on_result:
             on_result(e, s)
@@ -94,7 +105,8 @@ def aggregate(summaries: list[dict], wall_time_s: float) -> dict:
     n = len(summaries)
     goals = [s for s in summaries if s.get("outcome") == "goal"]
     times = [s["time_to_goal_s"] for s in goals if s.get("time_to_goal_s") is not None]
-    coverage = {f"T{k}": int(sum(s.get("transition_counts", {}).get(f"T{k}", 0) for s in summaries)) for k in range(1, 14)}
+    events = list(dict.fromkeys(e for s in summaries for e in s.get("transition_counts", {})))
+    coverage = {e: int(sum(s.get("transition_counts", {}).get(e, 0) for s in summaries)) for e in events}
     falls = [s["falls"] for s in summaries if s.get("falls") is not None]
     return {
         "episodes": n,

@@ -41,6 +41,10 @@ class MatchConfig:
     referee: RefereeConfig | None = None
     #: worker processes that run some of the robots' software (0: all in this one)
     brain_processes: int = 0
+    #: each team's player, by registered name or MODULE:FACTORY (player_registry.py)
+    teams: tuple[str, str] = ("team", "team")
+    #: every robot's software configuration (None: the defaults)
+    player_settings: object | None = None
 
 
 def start_placements(players_per_team: int) -> list[Placement]:
@@ -107,8 +111,21 @@ def make_team_player(config) -> "object":
     return TeamPlayer(config)
 
 
+def _context(cfg: MatchConfig, setup: MatchSetup, placements: list[Placement], r: int):
+    """What robot r's software knows at set-up: team, number, size, where it is put."""
+    from robotstadium.player_interface import PlayerContext
+
+    team, number = divmod(r, cfg.players_per_team)
+    keeper = team_setup.goalkeeper_number(cfg.players_per_team)
+    extra = {"settings": cfg.player_settings} if cfg.player_settings is not None else {}
+    return PlayerContext(robot_index=r, team_index=team, role="goalkeeper" if number + 1 == keeper else "field_player",
+                         attack="yellow" if team == 0 else "blue", team_number=setup.team_numbers[team],
+                         player_number=number + 1, players_per_team=cfg.players_per_team,
+                         start_pose=(placements[r].x_m, placements[r].y_m, placements[r].theta_rad), **extra)
+
+
 def run_match(cfg: MatchConfig, on_tick: Callable[[float, list[int]], None] | None = None) -> dict:
-    from robotstadium.team_player import TeamPlayerConfig
+    from robotstadium.player_registry import build_guarded
 
     if not (math.isfinite(cfg.half_s) and 1.0 <= cfg.half_s <= 3600):
         raise ValueError(f"--half-s must be in [1, 3600], got {cfg.half_s}")
@@ -125,13 +142,8 @@ def run_match(cfg: MatchConfig, on_tick: Callable[[float, list[int]], None] | No
     setup = MatchSetup(players_per_team=cfg.players_per_team, goalkeepers=(keeper, keeper))
     referee_config = replace(cfg.referee or RefereeConfig(), half_s=cfg.half_s, players_per_team=cfg.players_per_team)
     referee = Referee(referee_config, setup)
-    descriptions = [TeamPlayerConfig(team_number=setup.team_numbers[r // cfg.players_per_team],
-                                     player_number=r % cfg.players_per_team + 1,
-                                     team_index=r // cfg.players_per_team,
-                                     players_per_team=cfg.players_per_team,
-                                     start_pose=(placements[r].x_m, placements[r].y_m, placements[r].theta_rad))
-                    for r in range(n)]
-    brains = BrainPool(make_team_player, descriptions, cfg.brain_processes)
+    descriptions = [(cfg.teams[r // cfg.players_per_team], _context(cfg, setup, placements, r)) for r in range(n)]
+    brains = BrainPool(build_guarded, descriptions, cfg.brain_processes)
     out = Path(cfg.out_dir) if cfg.out_dir else None
     events_file = writer = None
     if out:
@@ -176,6 +188,7 @@ def run_match(cfg: MatchConfig, on_tick: Callable[[float, list[int]], None] | No
                 on_tick(sim.time_s, referee.score)
         completed = True
     finally:
+        player_errors = _errors(brains)
         brains.close()
         if writer is not None:
             writer.close()
@@ -185,6 +198,8 @@ def run_match(cfg: MatchConfig, on_tick: Callable[[float, list[int]], None] | No
         summary["falls_by_state"] = dict(falls.by_state)
         summary["falls"] = falls.falls
         summary["brain_processes"] = brains.worker_processes
+        summary["players"] = {"team_a": cfg.teams[0], "team_b": cfg.teams[1]}
+        summary["player_errors"] = {str(r): e for r, e in enumerate(player_errors) if e is not None}
         summary["wall_time_by_part_s"] = {k: round(v, 1) for k, v in spent.items()}
         # the machine is shared: CPU time says what the match costs, wall time what it took
         summary["cpu_time_s"] = round(time.process_time() - cpu0, 2)
@@ -193,6 +208,13 @@ def run_match(cfg: MatchConfig, on_tick: Callable[[float, list[int]], None] | No
             (out / "summary.json").write_text(json.dumps(summary, indent=2) + "\n")
             _write_score(out, referee, sim, wall0)
     return summary
+
+
+def _errors(brains: BrainPool) -> list:
+    try:
+        return brains.errors()
+    except (RuntimeError, OSError):  # a worker that died has no errors to tell
+        return []
 
 
 def _frame(sim, referee: Referee) -> "object":

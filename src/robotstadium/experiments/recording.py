@@ -8,12 +8,13 @@ from pathlib import Path
 import cv2
 import numpy as np
 
+from robotstadium.behavior.roles import state_colours
 from robotstadium.field import FieldConfig
 
 VIDEO_FPS = 10.0
 VIDEO_SIZE = (640, 480)
-STATE_COLOURS = {"E1": "tab:blue", "E2": "tab:cyan", "E3": "tab:olive", "E4": "tab:purple", "E5": "tab:green",
-                 "E6": "tab:orange", "E7": "tab:red", "E8": "black"}
+#: every registered role's states, each with its colour in the plots
+STATE_COLOURS = state_colours()
 
 
 def draw_detections(image_rgb: np.ndarray, percepts) -> np.ndarray:
@@ -33,6 +34,18 @@ def draw_detections(image_rgb: np.ndarray, percepts) -> np.ndarray:
     if ball is not None:
         cv2.circle(img, (int(ball.image_x_px), int(ball.image_y_px)), max(2, int(ball.radius_px)), (255, 0, 255), 1)
     return img
+
+
+class _NoDebug:
+    state = ""
+    motion = ""
+    pose = None
+    percepts = None
+    last_image = None
+    transitions: tuple = ()
+
+
+_NO_DEBUG = _NoDebug()
 
 
 class EpisodeRecorder:
@@ -59,7 +72,8 @@ class EpisodeRecorder:
             self._trace.write(json.dumps({"t": round(time_s, 3), "event": kind, **data}) + "\n")
 
     def tick(self, sim, player, truth, force_frame: bool = False) -> None:
-        debug = player.debug
+        """A player without `debug` is recorded too: its path and the ball, with no state shown."""
+        debug = getattr(player, "debug", None) or _NO_DEBUG
         log = debug.transitions
         if self._trace:
             for rec in log[self._seen_transitions:]:
@@ -69,7 +83,8 @@ class EpisodeRecorder:
             return
         self._next_sample_s += 1.0 / VIDEO_FPS
         r, b, pose = truth.robots[0], truth.ball, debug.pose
-        self.path.append((truth.time_s, r.x_m, r.y_m, pose.x_m, pose.y_m, pose.valid, b.x_m, b.y_m, debug.state))
+        est = (pose.x_m, pose.y_m, pose.valid) if pose is not None else (float("nan"), float("nan"), False)
+        self.path.append((truth.time_s, r.x_m, r.y_m, *est, b.x_m, b.y_m, debug.state))
         if self._writer is not None:
             self._writer.append_data(self._video_frame(sim, debug, truth))
 
@@ -82,7 +97,7 @@ class EpisodeRecorder:
             h, w = inset.shape[:2]
             frame[8:8 + h, -8 - w:-8] = inset
             cv2.rectangle(frame, (VIDEO_SIZE[0] - 9 - w, 7), (VIDEO_SIZE[0] - 8, 8 + h), (255, 255, 255), 1)
-        text = f"t={truth.time_s:6.1f}s  state {debug.state}  {debug.motion}"
+        text = f"t={truth.time_s:6.1f}s  state {debug.state}  {debug.motion}" if debug.state else f"t={truth.time_s:6.1f}s"
         cv2.rectangle(frame, (4, 6), (12 + int(len(text) * 10.5 * 0.6), 32), (20, 20, 20), -1)
         cv2.putText(frame, text, (10, 24), cv2.FONT_HERSHEY_SIMPLEX, 0.6, (255, 255, 255), 1, cv2.LINE_AA)
         return frame
@@ -126,7 +141,8 @@ def plot_field(path: Path, samples: list[tuple], f: FieldConfig, summary: dict) 
     ax.plot(s[0, 1], s[0, 2], "ks", label="robot start")
     ax.plot(s[0, 6], s[0, 7], "o", color="orange", mec="k", label="ball start")
     for state, colour in STATE_COLOURS.items():
-        ax.plot([], [], "-", color=colour, lw=2, label=f"true path in {state}")
+        if state in states:  # a legend for the states this robot was in
+            ax.plot([], [], "-", color=colour, lw=2, label=f"true path in {state}")
     ax.set_xlim(-hl - 0.7, hl + 0.7)
     ax.set_ylim(-hw - 0.7, hw + 0.7)
     ax.set_aspect("equal")

@@ -8,7 +8,7 @@ from pathlib import Path
 
 import typer
 
-from robotstadium.cli import fail as _fail
+from robotstadium.errors import fail as _fail, report_bad_input_in
 
 from robotstadium.gamecontroller.client import ClientConfig, GameControllerClient
 from robotstadium.gamecontroller.codec import PacketError
@@ -131,3 +131,4 @@ def sample(
 
 def register(app: typer.Typer) -> None:
     app.add_typer(gc_app, name="gc")
+    report_bad_input_in(app)

@@ -8,7 +8,7 @@ from pathlib import Path
 
 import typer
 
-from robotstadium.cli import fail as _fail
+from robotstadium.errors import fail as _fail, report_bad_input_in
 
 
 def view(
@@ -72,3 +72,4 @@ def bench(
 def register(app: typer.Typer) -> None:
     app.command()(view)
     app.command()(bench)
+    report_bad_input_in(app)

@@ -1,0 +1,37 @@
+"""The project's own players, registered under `robotstadium.players` (pyproject.toml).
+
+- `paper`: the paper's field player alone (Table I): the experiment of `robotstadium run`.
+- `goalkeeper`: the goalkeeper's automaton alone.
+- `team`: the match player, the game-state layer and team roles above both automata.
+"""
+
+from __future__ import annotations
+
+from robotstadium.player_interface import PlayerContext
+
+
+def paper(context: PlayerContext):
+    from robotstadium.player import Player, PlayerConfig
+
+    return Player(PlayerConfig(attack=context.attack, role="field_player", settings=context.settings),
+                  field=context.field)
+
+
+def goalkeeper(context: PlayerContext):
+    from robotstadium.player import Player, PlayerConfig
+
+    return Player(PlayerConfig(attack=context.attack, role="goalkeeper", settings=context.settings),
+                  field=context.field)
+
+
+def team(context: PlayerContext):
+    from robotstadium.team_player import TeamPlayer, TeamPlayerConfig
+
+    tuning = context.settings.behavior.team
+    config = TeamPlayerConfig(team_number=context.team_number, player_number=context.player_number,
+                              team_index=context.team_index, players_per_team=context.players_per_team,
+                              start_pose=context.start_pose, walk=tuning.walk, roles=tuning.roles)
+    return TeamPlayer(config, context.settings, field=context.field)
+
+
+__all__ = ["paper", "goalkeeper", "team"]

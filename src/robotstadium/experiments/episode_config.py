@@ -1,0 +1,101 @@
+"""The paper's experiment as configuration: where robot and ball start, what disturbs them, for how long.
+
+Light on purpose (no stadium): the configuration tree and the command line read and check it
+without starting the simulator.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from robotstadium.errors import BadInput
+from robotstadium.field import DEFAULT_FIELD, FieldConfig, GoalColour
+
+
+@dataclass(frozen=True)
+class EpisodeConfig:
+    seed: int = 0
+    robot_pose: tuple[float, float, float] | None = None  # x_m, y_m, theta_rad; None: drawn from the seed
+    ball_xy_m: tuple[float, float] | None = None
+    start_fallen: str | None = None  # "front" | "back"
+    time_limit_s: float = 180.0
+    move_ball_every_s: float | None = None
+    push_every_s: float | None = None
+    #: magnitude range of a random shove, 0.1 s long, that *may* topple the robot: measured by
+    #: `motion-bench --sections pushes` (8 trials each, half of them walking), 10 N toppled 0/8,
+    #: 15 N 2/8, 20 N 3/8, 25 N 3/8, 30 N 6/8, 35 N 7/8 (with the standing balance)
+    push_force_n: tuple[float, float] = (10.0, 30.0)
+    attack: GoalColour = "yellow"
+    video: bool = True
+    out_dir: Path | None = None
+    field: FieldConfig = field(default_factory=lambda: DEFAULT_FIELD)
+    #: drawn starts keep this far inside the field's lines: the robot, and the ball
+    robot_start_margin_m: float = 0.3
+    ball_start_margin_m: float = 0.2
+    #: a drawn ball lies at least this far from the drawn robot
+    ball_start_clearance_m: float = 0.4
+    #: a moved ball lands this far inside the lines and at least this far from the robot
+    ball_move_margin_m: float = 0.3
+    ball_move_clearance_m: float = 0.5
+    #: the player, by registered name or MODULE:FACTORY (player_registry.py)
+    player: str = "paper"
+    #: the player's configuration (player_settings.PlayerSettings; None: the defaults)
+    player_settings: object | None = None
+
+
+def validate(cfg: EpisodeConfig) -> None:
+    """Bad input raises BadInput naming the value."""
+    f = cfg.field
+    if cfg.attack not in ("yellow", "blue"):
+        raise BadInput(f"--attack must be yellow or blue, got {cfg.attack!r}")
+    if not (math.isfinite(cfg.time_limit_s) and 0 < cfg.time_limit_s <= 3600):
+        raise BadInput(f"time limit must be in (0, 3600] s, got {cfg.time_limit_s}")
+    if cfg.start_fallen not in (None, "front", "back"):
+        raise BadInput(f"--start-fallen must be front or back, got {cfg.start_fallen!r}")
+    for name, every in (("--move-ball-every", cfg.move_ball_every_s), ("--push-every", cfg.push_every_s)):
+        if every is not None and not (math.isfinite(every) and every >= 1.0):
+            raise BadInput(f"{name} must be at least 1 s, got {every}")
+    if cfg.robot_pose is not None:
+        x, y, _ = cfg.robot_pose
+        if not f.inside_field(x, y):
+            raise BadInput(f"robot position ({x}, {y}) m is outside the field (|x| <= {f.half_length_m}, |y| <= {f.half_width_m})")
+    if cfg.ball_xy_m is not None:
+        bx, by = cfg.ball_xy_m
+        if not f.inside_field(bx, by):
+            raise BadInput(f"ball position ({bx}, {by}) m is outside the field")
+        if cfg.robot_pose is not None and math.hypot(bx - cfg.robot_pose[0], by - cfg.robot_pose[1]) < 0.12:
+            raise BadInput(f"ball ({bx}, {by}) is inside the robot at ({cfg.robot_pose[0]}, {cfg.robot_pose[1]})")
+
+
+def draw_start(cfg: EpisodeConfig) -> tuple[tuple[float, float, float], tuple[float, float]]:
+    """Robot pose and ball position uniformly inside the field, from the seed."""
+    rng = np.random.default_rng([cfg.seed, 11])
+    f = cfg.field
+    robot = cfg.robot_pose
+    if robot is None:
+        rm = cfg.robot_start_margin_m
+        robot = (float(rng.uniform(-f.half_length_m + rm, f.half_length_m - rm)),
+                 float(rng.uniform(-f.half_width_m + rm, f.half_width_m - rm)), float(rng.uniform(-math.pi, math.pi)))
+    ball = cfg.ball_xy_m
+    bm = cfg.ball_start_margin_m
+    while ball is None or math.hypot(ball[0] - robot[0], ball[1] - robot[1]) < cfg.ball_start_clearance_m:
+        ball = (float(rng.uniform(-f.half_length_m + bm, f.half_length_m - bm)),
+                float(rng.uniform(-f.half_width_m + bm, f.half_width_m - bm)))
+    return robot, ball
+
+
+def random_ball_spot(rng, cfg: EpisodeConfig, robot_x: float, robot_y: float) -> tuple[float, float]:
+    """Where the referee's hand puts the ball when it moves it: inside the field, away from the robot."""
+    f, margin = cfg.field, cfg.ball_move_margin_m
+    while True:
+        x = float(rng.uniform(-f.half_length_m + margin, f.half_length_m - margin))
+        y = float(rng.uniform(-f.half_width_m + margin, f.half_width_m - margin))
+        if math.hypot(x - robot_x, y - robot_y) > cfg.ball_move_clearance_m:
+            return x, y
+
+
+__all__ = ["EpisodeConfig", "validate", "draw_start", "random_ball_spot"]
