@@ -11,18 +11,15 @@ from robotstadium.errors import fail as _fail, report_bad_input_in
 
 from robotstadium.behavior.diagram import FORMATS, render
 from robotstadium.behavior.fsm import AutomatonTable
-from robotstadium.behavior.field_player_table import FIELD_PLAYER_TABLE
-from robotstadium.behavior.goalkeeper_table import GOALKEEPER_TABLE
+from robotstadium.behavior.roles import ROLES
 
-TABLES: dict[str, AutomatonTable] = {
-    "field_player": FIELD_PLAYER_TABLE,
-    "goalkeeper": GOALKEEPER_TABLE,
-}
+#: every registered role's table, by role name
+TABLES: dict[str, AutomatonTable] = {name: spec.table for name, spec in ROLES.items()}
 
 
 def fsm(
     fmt: str = typer.Option("mermaid", "--format", help="mermaid | dot"),
-    role: str = typer.Option("field_player", "--role", help="field_player | goalkeeper"),
+    role: str = typer.Option("field_player", "--role", help=" | ".join(ROLES)),
     out: Path | None = typer.Option(None, "--out", help="also write the diagram to this file"),
     as_json: bool = typer.Option(False, "--json", help="a summary as one JSON object on the last line"),
 ) -> None:
