@@ -26,6 +26,7 @@ def _register() -> None:
         "robotstadium.gamecontroller.commands",
         "robotstadium.tools.perception_commands",
         "robotstadium.experiments.commands",
+        "robotstadium.config.commands",
     ):
         try:
             mod = __import__(module, fromlist=["register"])

@@ -11,6 +11,7 @@ from typing import Optional
 
 import typer
 
+from robotstadium.config.options import CONFIG_OPTION, SET_OPTION, ConfigFile, Sets, effective, write_config
 from robotstadium.errors import fail as _fail, report_bad_input_in
 
 
@@ -32,15 +33,20 @@ def check_player_spec(spec: str, option: str, context) -> None:
 
 
 def run(
-    seed: int = typer.Option(0, "--seed", help="draws robot and ball positions when not given"),
+    seed: Optional[int] = typer.Option(None, "--seed", help="draws robot and ball positions when not given "
+                                       "(key experiment.seed, default 0)"),
     robot: Optional[str] = typer.Option(None, "--robot", help="X,Y,DEG: robot position (m) and heading (deg)"),
     ball: Optional[str] = typer.Option(None, "--ball", help="X,Y: ball position (m)"),
     start_fallen: Optional[str] = typer.Option(None, "--start-fallen", help="front|back: begin lying down"),
-    time_limit: float = typer.Option(180.0, "--time-limit", help="simulated seconds"),
+    time_limit: Optional[float] = typer.Option(None, "--time-limit", help="simulated seconds (experiment.time_limit_s, "
+                                               "default 180)"),
     move_ball_every: Optional[float] = typer.Option(None, "--move-ball-every", help="move the ball every S s"),
     push_every: Optional[float] = typer.Option(None, "--push-every", help="shove the robot every S s"),
-    attack: str = typer.Option("yellow", "--attack", help="yellow|blue: the goal to score in"),
-    player: str = typer.Option("paper", "--player", help="NAME (registered) or MODULE:FACTORY: the robot's software"),
+    attack: Optional[str] = typer.Option(None, "--attack", help="yellow|blue: the goal to score in (default yellow)"),
+    player: Optional[str] = typer.Option(None, "--player", help="NAME (registered) or MODULE:FACTORY: the robot's "
+                                         "software (experiment.player, default paper)"),
+    config_file: ConfigFile = CONFIG_OPTION,
+    sets: Sets = SET_OPTION,
     out: Optional[Path] = typer.Option(None, "--out", help="folder for video, trace, plot, summary"),
     no_video: bool = typer.Option(False, "--no-video", help="skip the video"),
     json_out: bool = typer.Option(False, "--json", help="print the summary as JSON on the last line"),
@@ -48,7 +54,8 @@ def run(
     """Play the paper's experiment: one robot scores from any start, until a goal or the time limit."""
     from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
 
-    from robotstadium.experiments.episode import EpisodeConfig, episode_context, run_episode, validate
+    from robotstadium.config import record
+    from robotstadium.experiments.episode import episode_context, run_episode, validate
 
     robot_pose = None
     if robot is not None:
@@ -56,11 +63,16 @@ def run(
         robot_pose = (x, y, math.radians(deg))
     ball_xy = _floats(ball, 2, "--ball") if ball is not None else None
     out_dir = out or Path("runs") / time.strftime("%Y%m%d-%H%M%S")
-    cfg = EpisodeConfig(seed=seed, robot_pose=robot_pose, ball_xy_m=ball_xy, start_fallen=start_fallen,
-                        time_limit_s=time_limit, move_ball_every_s=move_ball_every, push_every_s=push_every,
-                        attack=attack, video=not no_video, out_dir=out_dir, player=player)
+    configuration = effective(config_file, sets, {
+        "experiment.seed": seed, "experiment.start_fallen": start_fallen, "experiment.time_limit_s": time_limit,
+        "experiment.move_ball_every_s": move_ball_every, "experiment.push_every_s": push_every,
+        "experiment.attack": attack, "experiment.player": player})
+    cfg = configuration.episode(robot_pose=robot_pose, ball_xy_m=ball_xy, video=not no_video, out_dir=out_dir,
+                                configuration=record(configuration))
     validate(cfg)
-    check_player_spec(player, "--player", episode_context(cfg))
+    check_player_spec(cfg.player, "--player", episode_context(cfg))
+    write_config(out_dir, configuration)
+    time_limit = cfg.time_limit_s
     try:
         with Progress(TextColumn("[bold]run"), BarColumn(), TextColumn("{task.completed:.0f}/{task.total:.0f} s sim"),
                       TimeElapsedColumn(), transient=True, console=__import__("rich.console").console.Console(stderr=True)) as bar:
@@ -81,12 +93,17 @@ def run(
 def eval_command(
     episodes: int = typer.Option(40, "--episodes"),
     jobs: int = typer.Option(2, "--jobs"),
-    seed: int = typer.Option(0, "--seed"),
-    disturb: bool = typer.Option(False, "--disturb", help="a ball move every 20 s and a push every 30 s"),
+    seed: Optional[int] = typer.Option(None, "--seed", help="experiment.seed, default 0"),
+    disturb: bool = typer.Option(False, "--disturb", help="a ball move every 20 s and a push every 30 s "
+                                 "(experiment.disturb)"),
     resume: bool = typer.Option(False, "--resume", help="go on from the episodes already stored in --out"),
     out: Path = typer.Option(Path("runs/eval"), "--out"),
-    time_limit: float = typer.Option(180.0, "--time-limit", help="simulated seconds per episode"),
-    player: str = typer.Option("paper", "--player", help="NAME (registered) or MODULE:FACTORY: the robot's software"),
+    time_limit: Optional[float] = typer.Option(None, "--time-limit", help="simulated seconds per episode "
+                                               "(experiment.time_limit_s, default 180)"),
+    player: Optional[str] = typer.Option(None, "--player", help="NAME (registered) or MODULE:FACTORY: the robot's "
+                                         "software (experiment.player, default paper)"),
+    config_file: ConfigFile = CONFIG_OPTION,
+    sets: Sets = SET_OPTION,
     json_out: bool = typer.Option(False, "--json"),
 ) -> None:
     """Many seeded episodes in parallel: goal rate, time to goal, falls, transition coverage."""
@@ -94,17 +111,24 @@ def eval_command(
         _fail(f"--episodes must be 1..100000, got {episodes}")
     if not 1 <= jobs <= 64:
         _fail(f"--jobs must be 1..64, got {jobs}")
-    if not (math.isfinite(time_limit) and 0 < time_limit <= 3600):
+    if time_limit is not None and not (math.isfinite(time_limit) and 0 < time_limit <= 3600):
         _fail(f"--time-limit must be in (0, 3600], got {time_limit}")
+    from robotstadium.config import config_hash, record
+
+    configuration = effective(config_file, sets, {"experiment.seed": seed, "experiment.disturb": disturb or None,
+                                                  "experiment.time_limit_s": time_limit, "experiment.player": player})
+    experiment = configuration.experiment
+    seed, disturb, time_limit, player = experiment.seed, experiment.disturb, experiment.time_limit_s, experiment.player
     from rich.console import Console
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
     from rich.table import Table
 
-    from robotstadium.experiments.episode import EpisodeConfig, episode_context
+    from robotstadium.experiments.episode import episode_context
     from robotstadium.experiments.evaluation import evaluate, save_plots
 
-    base = EpisodeConfig(player=player)
+    base = configuration.episode(video=False, configuration={"config_hash": config_hash(configuration)})
     check_player_spec(player, "--player", episode_context(base))
+    write_config(out, configuration)
     console = Console(stderr=True)
     collected: dict[int, dict] = {}
     try:
@@ -122,6 +146,7 @@ def eval_command(
         raise typer.Exit(130)
     save_plots(out, list(collected.values()))
     result["player"] = player
+    result.update(record(configuration))
     (out / "summary.json").write_text(json.dumps(result, indent=2) + "\n")
     table = Table(title=f"{result['episodes']} episodes")
     for key in ("goal_rate", "time_to_goal_s_median", "time_to_goal_s_p90", "falls_per_episode", "wall_time_s"):
@@ -132,45 +157,61 @@ def eval_command(
         if s.get("outcome") != "goal":
             typer.echo(f"episode {e} (seed {s.get('seed')}): {s.get('outcome')} {s.get('error', '')}")
     if json_out:
-        typer.echo(json.dumps(result))
+        typer.echo(json.dumps({k: v for k, v in result.items() if k != "config"}))
 
 
 def match(
-    half_s: float = typer.Option(600.0, "--half-s", help="length of each half (simulated seconds)"),
-    seed: int = typer.Option(0, "--seed"),
+    half_s: Optional[float] = typer.Option(None, "--half-s", help="length of each half, simulated seconds "
+                                           "(match.half_s, default 600)"),
+    seed: Optional[int] = typer.Option(None, "--seed", help="match.seed, default 0"),
     out: Optional[Path] = typer.Option(None, "--out", help="folder for video, events, score"),
     no_video: bool = typer.Option(False, "--no-video"),
-    players_per_team: int = typer.Option(3, "--players-per-team", help="1..3 (with 2 or 3, player 1 keeps goal)"),
-    camera_fps: float = typer.Option(15.0, "--camera-fps", help="frames per second per robot (1..30)"),
+    players_per_team: Optional[int] = typer.Option(None, "--players-per-team", help="1..3 (with 2 or 3, player 1 "
+                                                   "keeps goal; match.players_per_team, default 3)"),
+    camera_fps: Optional[float] = typer.Option(None, "--camera-fps", help="frames per second per robot (1..30; "
+                                               "match.camera_fps, default 15)"),
     brain_processes: Optional[int] = typer.Option(
         None, "--brain-processes", help="worker processes for the robots' software (default: one per spare core)"),
-    team_a: str = typer.Option("team", "--team-a", help="NAME or MODULE:FACTORY: the cyan team's software"),
-    team_b: str = typer.Option("team", "--team-b", help="NAME or MODULE:FACTORY: the magenta team's software"),
+    team_a: Optional[str] = typer.Option(None, "--team-a", help="NAME or MODULE:FACTORY: the cyan team's software "
+                                         "(match.team_a, default team)"),
+    team_b: Optional[str] = typer.Option(None, "--team-b", help="NAME or MODULE:FACTORY: the magenta team's software"),
+    config_file: ConfigFile = CONFIG_OPTION,
+    sets: Sets = SET_OPTION,
     json_out: bool = typer.Option(False, "--json"),
 ) -> None:
     """Two teams of three (cyan against magenta), refereed by the simulated GameController."""
-    if not (math.isfinite(half_s) and 1.0 <= half_s <= 3600):
+    if half_s is not None and not (math.isfinite(half_s) and 1.0 <= half_s <= 3600):
         _fail(f"--half-s must be in [1, 3600], got {half_s}")
-    if not 1 <= players_per_team <= 3:
+    if players_per_team is not None and not 1 <= players_per_team <= 3:
         _fail(f"--players-per-team must be 1..3, got {players_per_team}")
-    if not (math.isfinite(camera_fps) and 1.0 <= camera_fps <= 30.0):
+    if camera_fps is not None and not (math.isfinite(camera_fps) and 1.0 <= camera_fps <= 30.0):
         _fail(f"--camera-fps must be in [1, 30], got {camera_fps}")
-    if brain_processes is None:
-        brain_processes = min(2 * players_per_team - 1, max(0, (os.cpu_count() or 1) - 1))
-    if not 0 <= brain_processes <= 5:
+    if brain_processes is not None and not 0 <= brain_processes <= 5:
         _fail(f"--brain-processes must be 0..5, got {brain_processes}")
     from rich.console import Console
     from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
 
+    from robotstadium.config import record
     from robotstadium.experiments.match import MatchConfig, run_match
     from robotstadium.player_interface import PlayerContext
 
-    for option, spec in (("--team-a", team_a), ("--team-b", team_b)):
-        check_player_spec(spec, option, PlayerContext(team_number=1, players_per_team=players_per_team))
+    configuration = effective(config_file, sets, {
+        "match.half_s": half_s, "match.seed": seed, "match.players_per_team": players_per_team,
+        "match.camera_fps": camera_fps, "match.brain_processes": brain_processes, "match.team_a": team_a,
+        "match.team_b": team_b})
+    m = configuration.match
+    half_s, players_per_team, brain_processes = m.half_s, m.players_per_team, m.brain_processes
+    if brain_processes is None:
+        brain_processes = min(2 * players_per_team - 1, max(0, (os.cpu_count() or 1) - 1))
+    for option, spec in (("--team-a", m.team_a), ("--team-b", m.team_b)):
+        check_player_spec(spec, option, PlayerContext(team_number=1, players_per_team=players_per_team,
+                                                      settings=configuration.player_settings))
     out_dir = out or Path("runs") / ("match-" + time.strftime("%Y%m%d-%H%M%S"))
-    cfg = MatchConfig(half_s=half_s, seed=seed, video=not no_video, out_dir=out_dir,
-                      players_per_team=players_per_team, camera_fps=camera_fps, brain_processes=brain_processes,
-                      teams=(team_a, team_b))
+    write_config(out_dir, configuration)
+    cfg = MatchConfig(half_s=half_s, seed=m.seed, video=not no_video, out_dir=out_dir,
+                      players_per_team=players_per_team, camera_fps=m.camera_fps, brain_processes=brain_processes,
+                      teams=(m.team_a, m.team_b), referee=configuration.referee(),
+                      player_settings=configuration.player_settings)
     total = 2 * half_s + 70.0  # two halves, and INITIAL, READY, SET before each
     try:
         with Progress(TextColumn("[bold]match"), BarColumn(), TextColumn("{task.fields[score]}  {task.completed:.0f} s sim"),
@@ -185,6 +226,8 @@ def match(
     except KeyboardInterrupt:
         typer.echo(f"interrupted: events and score so far are in {out_dir}", err=True)
         raise typer.Exit(130)
+    summary.update(record(configuration))
+    (out_dir / "summary.json").write_text(json.dumps(summary, indent=2) + "\n")
     for robot, failure in summary.get("player_errors", {}).items():
         typer.echo(f"robot {robot}'s player failed at {failure['time_s']} s: {failure['error']}", err=True)
     typer.echo(f"{'completed' if summary['completed'] else 'stopped'}: cyan {summary['score'][0]} : "

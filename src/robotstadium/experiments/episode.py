@@ -121,6 +121,7 @@ def run_episode(cfg: EpisodeConfig, player_factory: Callable | None = None,
         }
         if error is not None:
             summary["error"] = error
+        summary.update(cfg.configuration or {})
         recorder.close(summary)
     return summary
 

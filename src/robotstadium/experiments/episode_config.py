@@ -7,7 +7,8 @@ without starting the simulator.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass
+from dataclasses import field as dc_field
 from pathlib import Path
 
 import numpy as np
@@ -32,7 +33,7 @@ class EpisodeConfig:
     attack: GoalColour = "yellow"
     video: bool = True
     out_dir: Path | None = None
-    field: FieldConfig = field(default_factory=lambda: DEFAULT_FIELD)
+    field: FieldConfig = dc_field(default_factory=lambda: DEFAULT_FIELD)
     #: drawn starts keep this far inside the field's lines: the robot, and the ball
     robot_start_margin_m: float = 0.3
     ball_start_margin_m: float = 0.2
@@ -45,6 +46,8 @@ class EpisodeConfig:
     player: str = "paper"
     #: the player's configuration (player_settings.PlayerSettings; None: the defaults)
     player_settings: object | None = None
+    #: the effective configuration tree (config/) as plain data, recorded in the summary with its hash
+    configuration: dict | None = dc_field(default=None, compare=False)
 
 
 def validate(cfg: EpisodeConfig) -> None:

@@ -30,11 +30,12 @@ DISTURB_PUSH_EVERY_S = 30.0
 
 def episode_config(base_seed: int, episode: int, disturb: bool, time_limit_s: float,
                    base: EpisodeConfig | None = None) -> EpisodeConfig:
-    """Episode `episode`'s configuration: `base` (player, settings, margins) with its own seed."""
-    return replace(base or EpisodeConfig(), seed=base_seed * 100_003 + episode, time_limit_s=time_limit_s,
-                   video=False, out_dir=None,
-                   move_ball_every_s=DISTURB_BALL_MOVE_EVERY_S if disturb else None,
-                   push_every_s=DISTURB_PUSH_EVERY_S if disturb else None)
+    """Episode `episode`'s configuration: `base` (player, settings, margins) with its own seed;
+    `disturb` moves the ball and shoves the robot at eval's fixed rates."""
+    base = base or EpisodeConfig()
+    return replace(base, seed=base_seed * 100_003 + episode, time_limit_s=time_limit_s, video=False, out_dir=None,
+                   move_ball_every_s=DISTURB_BALL_MOVE_EVERY_S if disturb else base.move_ball_every_s,
+                   push_every_s=DISTURB_PUSH_EVERY_S if disturb else base.push_every_s)
 
 
 def _run_one(args: tuple[int, EpisodeConfig]) -> tuple[int, dict]:

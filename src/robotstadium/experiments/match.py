@@ -18,6 +18,7 @@ from typing import Callable
 import cv2
 
 from robotstadium import team_setup
+from robotstadium.experiments.match_settings import MATCH_DEFAULTS
 from robotstadium.experiments.referee import Referee, RefereeConfig
 from robotstadium.gamecontroller.constants import RETURN_HEADER
 from robotstadium.gamecontroller.sender import MatchSetup
@@ -30,19 +31,19 @@ VIDEO_FPS = 5.0
 
 @dataclass(frozen=True)
 class MatchConfig:
-    half_s: float = 600.0
-    seed: int = 0
+    half_s: float = MATCH_DEFAULTS.half_s
+    seed: int = MATCH_DEFAULTS.seed
     video: bool = True
     out_dir: Path | None = None
-    camera_fps: float = 15.0  # per robot; 30 is the Nao's maximum
-    players_per_team: int = 3
+    camera_fps: float = MATCH_DEFAULTS.camera_fps
+    players_per_team: int = MATCH_DEFAULTS.players_per_team
     #: None: the referee's defaults with this match's half length and team size (tests shorten
     #: READY and SET here; half_s and players_per_team above win over the ones in it)
     referee: RefereeConfig | None = None
     #: worker processes that run some of the robots' software (0: all in this one)
     brain_processes: int = 0
     #: each team's player, by registered name or MODULE:FACTORY (player_registry.py)
-    teams: tuple[str, str] = ("team", "team")
+    teams: tuple[str, str] = (MATCH_DEFAULTS.team_a, MATCH_DEFAULTS.team_b)
     #: every robot's software configuration (None: the defaults)
     player_settings: object | None = None
 

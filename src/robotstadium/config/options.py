@@ -1,0 +1,31 @@
+"""The options every configurable command shares: `--config FILE.toml` and repeatable `--set`."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any, List, Mapping, Optional
+
+import typer
+
+CONFIG_OPTION = typer.Option(None, "--config", help="a TOML file of configuration (robotstadium config show prints one)")
+SET_OPTION = typer.Option([], "--set", help="KEY.PATH=VALUE, e.g. experiment.time_limit_s=60 (repeatable)")
+
+ConfigFile = Optional[Path]
+Sets = List[str]
+
+
+def effective(config_file: ConfigFile, sets: Sets, flags: Mapping[str, Any] | None = None):
+    """The configuration a command runs with: defaults, file, --set, then its own flags."""
+    from robotstadium.config import load
+
+    return load(config_file, sets or (), flags)
+
+
+def write_config(out_dir: Path, configuration) -> Path:
+    """config.toml beside the results: `--config` on it runs the same configuration again."""
+    from robotstadium.config import to_toml
+
+    out_dir.mkdir(parents=True, exist_ok=True)
+    path = out_dir / "config.toml"
+    path.write_text(to_toml(configuration))
+    return path
