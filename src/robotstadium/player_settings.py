@@ -8,6 +8,7 @@ player and validated as one tree (config/). A role registered in behavior/roles.
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass, field, make_dataclass
 from typing import Any
 
@@ -15,10 +16,23 @@ from robotstadium.behavior.roles import ROLES
 from robotstadium.localization.ball_filter import DEFAULT_BALL_FILTER, BallFilterConfig
 from robotstadium.localization.self_locator import DEFAULT_SELF_LOCATOR, SelfLocatorConfig
 from robotstadium.localization.triangulation import DEFAULT_TRIANGULATION, TriangulationConfig
-from robotstadium.motion.kicks import RIGHT_KICK_GEOMETRY, KickGeometry
+from robotstadium.behavior.field_player_config import KickSpots
 from robotstadium.motion.walk import WalkConfig
 from robotstadium.perception.providers import PerceptionConfig
 from robotstadium.team_roles import TeamTuning
+
+
+def share(value: Any, shared: Any) -> Any:
+    """`value` with every nested instance of type(shared) replaced by `shared` (one home for it)."""
+    if not dataclasses.is_dataclass(value):
+        return value
+    changes = {}
+    for f in dataclasses.fields(value):
+        item = getattr(value, f.name)
+        new = shared if type(item) is type(shared) else share(item, shared)
+        if new is not item:
+            changes[f.name] = new
+    return dataclasses.replace(value, **changes) if changes else value
 
 
 def _default(value: Any):
@@ -33,12 +47,8 @@ class LocalizationSettings:
     triangulation: TriangulationConfig = _default(DEFAULT_TRIANGULATION)
 
 
-@dataclass(frozen=True)
-class KickSettings:
-    """Where the ball must lie for each right-foot kick (the left ones mirror it)."""
-
-    forward: KickGeometry = _default(RIGHT_KICK_GEOMETRY["forward"])
-    side: KickGeometry = _default(RIGHT_KICK_GEOMETRY["side"])
+#: where each right-foot kick wants the ball: the behaviour's kick stance reads it
+KickSettings = KickSpots
 
 
 @dataclass(frozen=True)
@@ -63,6 +73,10 @@ class PlayerSettings:
     localization: LocalizationSettings = _default(LocalizationSettings())
     behavior: BehaviorSettings = _default(BehaviorSettings())  # type: ignore[valid-type]
     motion: MotionSettings = _default(MotionSettings())
+
+    def __post_init__(self) -> None:
+        # The kicks' spots have one home, motion.kicks: every role's config gets that one.
+        object.__setattr__(self, "behavior", share(self.behavior, self.motion.kicks))
 
     def role_config(self, role: str) -> Any:
         """The behavior section of `role` (a registered role name)."""

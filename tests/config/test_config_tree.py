@@ -114,3 +114,11 @@ def test_a_flag_and_its_key_are_the_same_setting(tmp_path):
     assert summaries[0]["config_hash"] == summaries[1]["config_hash"]
     assert summaries[0]["sim_time_s"] == summaries[1]["sim_time_s"] == 0.3
     assert summaries[0]["config"]["experiment"]["seed"] == 2
+
+
+def test_the_kick_spots_have_one_home_in_motion_kicks():
+    c = load(sets=["motion.kicks.forward.ball_x_m=0.16"])
+    assert c.behavior.field_player.kicks.forward.ball_x_m == 0.16
+    assert c.behavior.goalkeeper.common.kicks.forward.ball_x_m == 0.16
+    data = tomllib.loads(to_toml(c))
+    assert "kicks" not in data["behavior"]["field_player"] and data["motion"]["kicks"]["forward"]["ball_x_m"] == 0.16

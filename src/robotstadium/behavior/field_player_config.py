@@ -12,8 +12,18 @@ from dataclasses import dataclass, field
 from robotstadium import nao
 from robotstadium.field import DEFAULT_FIELD
 from robotstadium.behavior.walk_control import WalkControlConfig
+from robotstadium.motion.kicks import RIGHT_KICK_GEOMETRY, KickGeometry
 
 DEG = math.pi / 180.0
+
+
+@dataclass(frozen=True)
+class KickSpots:
+    """Where the ball must lie for each right-foot kick, and where it goes (the left kicks mirror
+    it): the motion's own measurement, configurable as motion.kicks."""
+
+    forward: KickGeometry = field(default_factory=lambda: RIGHT_KICK_GEOMETRY["forward"])
+    side: KickGeometry = field(default_factory=lambda: RIGHT_KICK_GEOMETRY["side"])
 
 
 @dataclass(frozen=True)
@@ -75,7 +85,7 @@ class FieldPlayerConfig:
     # --- approach and kick stance (E5, E6) -------------------------------------------------
     approach_behind_m: float = 0.25  # E5 walks to this far behind the ball, on the kick line
     detour_radius_m: float = 0.35  # pass the ball at this distance when on its goal side
-    #: where the ball must lie for each kick, and how precisely, is motion.kicks.kick_geometry;
+    #: where the ball must lie for each kick, and how precisely, is the motion's (motion.kicks);
     #: T10 wants it within this fraction of the kick's own tolerance
     kick_tolerance_scale: float = 1.0
     kick_heading_tolerance_rad: float = 7.0 * DEG  # 3 m away: 0.37 m off, inside the posts
@@ -102,6 +112,9 @@ class FieldPlayerConfig:
     #: E2 and E4 decide at once: several events may fire in one tick, at most this many
     max_events_per_tick: int = 4
     walk: WalkControlConfig = field(default_factory=WalkControlConfig)
+    #: the kicks' ball spots, as the motion measured them (the configuration tree keeps them in
+    #: motion.kicks and hands them in here)
+    kicks: KickSpots = field(default_factory=KickSpots)
 
 
 DEFAULT_FIELD_PLAYER = FieldPlayerConfig()

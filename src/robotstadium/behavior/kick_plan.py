@@ -1,7 +1,7 @@
 """The kick: which style and foot, where the ball must sit, and the stance that puts it there.
 
 The kick direction is from the ball to the goal centre (geometry.kick_direction_rad). Where the
-ball must lie for each kick, and where it then goes, is the motion layer's `kick_geometry`. A
+ball must lie for each kick, and where it then goes, is the motion layer's measurement (`c.kicks`). A
 forward kick faces the kick direction with the ball in front of the kicking foot; when the goal lies about
 90 deg to the side as the robot arrives at the ball, the side kick with the inside of the foot
 saves the turn (paper V.A.4).
@@ -15,7 +15,7 @@ from robotstadium.behavior.field_player_config import FieldPlayerConfig
 from robotstadium.behavior.geometry import Point, kick_direction_rad, kick_stance, wrap_rad
 from robotstadium.behavior.situation import BehaviorMemory, Situation
 from robotstadium.field import FieldConfig
-from robotstadium.motion.kicks import kick_geometry
+from robotstadium.motion.kicks import KickGeometry
 from robotstadium.representations import RobotPose
 
 
@@ -37,20 +37,24 @@ def choose_foot(style: str, side_sign: float, ball_rel: Point | None) -> str:
     return "left" if ball_rel is not None and ball_rel[1] > 0 else "right"
 
 
-def _geometry(m: BehaviorMemory):
-    # The motion layer owns its kicks, so it says where the ball must lie for each of them.
-    return kick_geometry(m.kick_foot, m.kick_style)
+def _geometry(m: BehaviorMemory, c: FieldPlayerConfig) -> KickGeometry:
+    # The motion layer owns its kicks, so it says where the ball must lie for each of them
+    # (c.kicks: its measurement, handed in); a left-foot kick is the mirror of the right one.
+    g = getattr(c.kicks, m.kick_style)
+    if m.kick_foot == "right":
+        return g
+    return KickGeometry(g.ball_x_m, -g.ball_y_m, -g.direction_rad, g.tolerance_x_m, g.tolerance_y_m)
 
 
 def ball_target(m: BehaviorMemory, c: FieldPlayerConfig) -> Point:
     """Where the ball must be, robot frame, for the planned kick."""
-    g = _geometry(m)
+    g = _geometry(m, c)
     return (g.ball_x_m, g.ball_y_m)
 
 
-def heading_offset_rad(m: BehaviorMemory) -> float:
+def heading_offset_rad(m: BehaviorMemory, c: FieldPlayerConfig) -> float:
     """Robot heading minus kick direction at the stance: the kick's own direction, negated."""
-    return -_geometry(m).direction_rad
+    return -_geometry(m, c).direction_rad
 
 
 def stance(s: Situation, m: BehaviorMemory, c: FieldPlayerConfig, field: FieldConfig) -> RobotPose | None:
@@ -58,7 +62,7 @@ def stance(s: Situation, m: BehaviorMemory, c: FieldPlayerConfig, field: FieldCo
     if s.pose is None or s.ball_field is None:
         return None
     direction = kick_direction_rad(s.ball_field, field, s.attack_colour)
-    return kick_stance(s.ball_field, direction, ball_target(m, c), heading_offset_rad(m))
+    return kick_stance(s.ball_field, direction, ball_target(m, c), heading_offset_rad(m, c))
 
 
 def heading_error_rad(s: Situation, m: BehaviorMemory, c: FieldPlayerConfig, field: FieldConfig) -> float:
@@ -73,7 +77,7 @@ def tolerance_error(s: Situation, m: BehaviorMemory, c: FieldPlayerConfig, field
     """The worst kick-stance error (ball along x, along y, heading), each in units of its tolerance (< 1: inside)."""
     if s.ball_rel is None:
         return math.inf
-    target, g = ball_target(m, c), _geometry(m)
+    target, g = ball_target(m, c), _geometry(m, c)
     return max(abs(s.ball_rel[0] - target[0]) / (g.tolerance_x_m * c.kick_tolerance_scale),
                abs(s.ball_rel[1] - target[1]) / (g.tolerance_y_m * c.kick_tolerance_scale),
                abs(heading_error_rad(s, m, c, field)) / c.kick_heading_tolerance_rad)

@@ -38,13 +38,13 @@ BOUNDS: dict[str, dict[str, float]] = {
 }
 
 
-#: types that have one home at the top of the tree: a section that nests one (the perceptor's
-#: map) takes the top-level value, and shows no copy of its own
-SHARED_TYPES: set[type] = set()
+#: types with one home in the tree (type -> its key path): a section that nests one (the
+#: perceptor's map, a role's kick spots) takes the value from that home, and shows no copy of its own
+SHARED_TYPES: dict[type, str] = {}
 
 
 def _shared(tp: Any, path: str) -> bool:
-    return "." in path and tp in SHARED_TYPES
+    return tp in SHARED_TYPES and path != SHARED_TYPES[tp]
 
 
 class ConfigError(BadInput):

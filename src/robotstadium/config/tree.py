@@ -26,25 +26,14 @@ from robotstadium.experiments.referee import RefereeConfig
 from robotstadium.config.schema import SHARED_TYPES
 from robotstadium.field import DEFAULT_FIELD, FieldConfig
 from robotstadium.perception.providers import PerceptionConfig
+from robotstadium.behavior.field_player_config import KickSpots
 from robotstadium.player_settings import (
-    DEFAULT_PLAYER_SETTINGS, BehaviorSettings, LocalizationSettings, MotionSettings, PlayerSettings,
+    DEFAULT_PLAYER_SETTINGS, BehaviorSettings, LocalizationSettings, MotionSettings, PlayerSettings, share,
 )
 
 
-SHARED_TYPES.add(FieldConfig)  # the field is the `field` section's, wherever a stage keeps a copy
-
-
-def share(value: Any, shared: Any) -> Any:
-    """`value` with every nested instance of type(shared) replaced by `shared`."""
-    if not dataclasses.is_dataclass(value):
-        return value
-    changes = {}
-    for f in dataclasses.fields(value):
-        item = getattr(value, f.name)
-        new = shared if type(item) is type(shared) else share(item, shared)
-        if new is not item:
-            changes[f.name] = new
-    return dataclasses.replace(value, **changes) if changes else value
+#: the field is the `field` section's and the kick spots motion.kicks', wherever a stage keeps a copy
+SHARED_TYPES.update({FieldConfig: "field", KickSpots: "motion.kicks"})
 
 
 def _default(value: Any):
@@ -94,6 +83,7 @@ class Configuration:
         for f in dataclasses.fields(self):
             if f.name != "field":
                 object.__setattr__(self, f.name, share(getattr(self, f.name), self.field))
+        object.__setattr__(self, "behavior", share(self.behavior, self.motion.kicks))
 
     @property
     def player_settings(self) -> PlayerSettings:
