@@ -2,4 +2,4 @@
 
 # The stadium chooses the headless OpenGL backend (EGL, then OSMesa); that must happen before any
 # test module imports mujoco.
-import robotstadium.stadium  # noqa: F401
+import robotstadium.stadium.mujoco_gl  # noqa: F401

@@ -67,8 +67,8 @@ class FieldPlayerConfig:
     ball_missed_min_m: float = 0.1
     ball_missed_max_m: float = 3.0
     ball_missed_margin_px: float = 10.0
-    #: beyond this bearing the body may hide the ball: seed 100042 lost a ball 0.35 m beside it,
-    #: seen past its shoulder, six times over (T8, search, E6 again)
+    #: beyond this bearing the body may hide the ball: a ball 0.35 m beside the robot, seen past
+    #: its shoulder, was otherwise lost over and over (T8, search, E6 again)
     ball_missed_max_bearing_rad: float = 60.0 * DEG
     ball_radius_m: float = DEFAULT_FIELD.ball.radius_m  # the ball's centre is this high
     ball_carry_s: float = 1.0  # a sighting this recent, carried by odometry, is the ball's position

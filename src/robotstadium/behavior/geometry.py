@@ -72,8 +72,8 @@ def kick_aim(ball: Point, field: FieldConfig, colour: GoalColour) -> Point:
     as the kick's spread over the distance keeps it between the posts.
 
     From afar that is the centre. Near the goal it matters: a ball lying on the goal line beside
-    the centre (seed 100019) would otherwise be kicked along the line, from a stance the robot
-    could not reach beside the post, and it tried for 70 s.
+    the centre would otherwise be kicked along the line, from a stance the robot cannot reach
+    beside the post.
     """
     gx, gy = goal_centre(field, colour)
     half_width = field.post_centre_y_m

@@ -12,7 +12,7 @@ from typing import Optional
 import typer
 
 from robotstadium.config.options import CONFIG_OPTION, SET_OPTION, ConfigFile, Sets, effective, write_config
-from robotstadium.errors import fail as _fail, report_bad_input_in
+from robotstadium.errors import EXIT_INTERRUPTED, fail as _fail, report_bad_input_in
 
 
 def _floats(text: str, count: int, name: str) -> tuple[float, ...]:
@@ -27,9 +27,13 @@ def _floats(text: str, count: int, name: str) -> tuple[float, ...]:
 
 def check_player_spec(spec: str, option: str, context) -> None:
     """Bad player specs exit 2 before anything starts: the factory is loaded and called once."""
+    from robotstadium.perception.colour_table import ColourTableError
     from robotstadium.player_registry import build_player
 
-    build_player(spec, context, option)
+    try:
+        build_player(spec, context, option)
+    except ColourTableError as exc:  # perception.table_path names a table that cannot be used
+        _fail(f"perception.table_path: {exc}")
 
 
 def run(
@@ -80,7 +84,7 @@ def run(
             summary = run_episode(cfg, on_tick=lambda t: bar.update(task, completed=t) if int(t * 100) % 50 == 0 else None)
     except KeyboardInterrupt:
         typer.echo(f"interrupted: what was written so far is in {out_dir}", err=True)
-        raise typer.Exit(130)
+        raise typer.Exit(EXIT_INTERRUPTED)
     if summary.get("error"):
         typer.echo(f"the player failed: {summary['error']}", err=True)
     typer.echo(f"{summary['outcome']} after {summary['sim_time_s']} s simulated ({summary['wall_time_s']} s wall); "
@@ -143,7 +147,7 @@ def eval_command(
             result = evaluate(episodes, jobs, seed, disturb, out, resume, time_limit, on_result, base)
     except KeyboardInterrupt:
         typer.echo(f"interrupted: {len(collected)} finished episodes are stored in {out} (use --resume)", err=True)
-        raise typer.Exit(130)
+        raise typer.Exit(EXIT_INTERRUPTED)
     save_plots(out, list(collected.values()))
     result["player"] = player
     result.update(record(configuration))
@@ -225,7 +229,7 @@ def match(
             summary = run_match(cfg, on_tick)
     except KeyboardInterrupt:
         typer.echo(f"interrupted: events and score so far are in {out_dir}", err=True)
-        raise typer.Exit(130)
+        raise typer.Exit(EXIT_INTERRUPTED)
     summary.update(record(configuration))
     (out_dir / "summary.json").write_text(json.dumps(summary, indent=2) + "\n")
     for robot, failure in summary.get("player_errors", {}).items():

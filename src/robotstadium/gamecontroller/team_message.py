@@ -1,4 +1,4 @@
-"""The team's own messages between teammates (issue 6 item 7): versioned, validated, 24 bytes.
+"""The team's own messages between teammates: versioned, validated, 24 bytes.
 
 Layout (little-endian), header `RStm`, version 1:
 `header char[4]` · `version u8` · `team u8` · `player u8` (1-based) · `flags u8` (bit 0 fallen,

@@ -1,4 +1,4 @@
-"""OraclePerceptProvider: Percepts from ground truth plus configurable noise (issue 4 item 8).
+"""OraclePerceptProvider: Percepts from ground truth plus configurable noise .
 
 For testing the behaviour and the filters without vision. It is never the default: the player
 uses it only when a configuration names it. It is given the truth as plain numbers by its caller

@@ -6,6 +6,7 @@ import os
 import statistics
 import time
 
+import robotstadium.stadium.mujoco_gl  # noqa: F401  (the OpenGL backend, before mujoco)
 import mujoco
 import numpy as np
 

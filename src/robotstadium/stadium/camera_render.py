@@ -23,6 +23,7 @@ from __future__ import annotations
 
 import math
 
+import robotstadium.stadium.mujoco_gl  # noqa: F401  (the OpenGL backend, before mujoco)
 import mujoco
 import numpy as np
 

@@ -12,6 +12,7 @@ import math
 from dataclasses import dataclass, replace
 from dataclasses import field as dc_field
 
+import robotstadium.stadium.mujoco_gl  # noqa: F401  (the OpenGL backend, before mujoco)
 import mujoco
 import numpy as np
 

@@ -6,6 +6,7 @@ import math
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
+import robotstadium.stadium.mujoco_gl  # noqa: F401  (the OpenGL backend, before mujoco)
 import mujoco
 import numpy as np
 

@@ -5,6 +5,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from dataclasses import field as dc_field
 
+import robotstadium.stadium.mujoco_gl  # noqa: F401  (the OpenGL backend, before mujoco)
 import mujoco
 
 from robotstadium.field import FieldConfig
