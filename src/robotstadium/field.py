@@ -32,6 +32,10 @@ class BallSpec:
     sliding_friction: float = 0.8
     torsional_friction: float = 0.005
     rolling_friction: float = 0.002  # SPEC 4a: 1.7 m/s rolled 2.35 m; 1e-4 rolls for ever
+    #: what a rolling ball loses per second on this carpet: 0.41-0.42 m/s^2 measured on the
+    #: stadium's ball between 0.5 and 1.5 s after a push at 1.5-2 m/s (a calibration, as one would
+    #: make on a real carpet); the players' ball models read it here
+    rolling_deceleration_mps2: float = 0.42
     #: contact time constant and damping ratio (< 1: a little bounce)
     solref_timeconst_s: float = 0.01
     solref_dampratio: float = 0.4

@@ -154,6 +154,8 @@ CAMERA_HFOV_RAD = 46.4 * DEG
 CAMERA_WIDTH_PX = 160
 CAMERA_HEIGHT_PX = 120
 CAMERA_FPS = 30.0
+#: the Nao's own control rate: one sensor frame in, one actuator command out, 100 times a second
+CONTROL_PERIOD_S = 0.01
 
 #: foot pressure sensors: (name, x, y) in the ankle-roll frame of the LEFT foot; right mirrors y.
 #: Order in every pressure array: LFsrFL, LFsrFR, LFsrRL, LFsrRR, RFsrFL, RFsrFR, RFsrRL, RFsrRR.

@@ -15,6 +15,8 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+from robotstadium.field import DEFAULT_FIELD, FieldConfig
+
 MAX_PLAYERS_PER_TEAM = 3  # RoboCup 2010 Kid-size: a goalkeeper and two field players
 
 
@@ -22,19 +24,42 @@ MAX_PLAYERS_PER_TEAM = 3  # RoboCup 2010 Kid-size: a goalkeeper and two field pl
 class TouchLineSpots:
     """Attacking-frame spots (x m, y m, heading rad), one per player number (index 0 = player 1)."""
 
-    #: the goalkeeper starts nearest its goal, the striker nearest the centre: short walks in READY
-    start_with_keeper: tuple[tuple[float, float, float], ...] = (
-        (-2.4, -1.85, math.pi / 2), (-0.8, -1.85, math.pi / 2), (-1.6, -1.85, math.pi / 2))
-    start_without_keeper: tuple[tuple[float, float, float], ...] = (
-        (-0.8, -1.85, math.pi / 2), (-1.6, -1.85, math.pi / 2), (-2.4, -1.85, math.pi / 2))
-    #: just outside the touch line (y = -2.0), facing in; 0.5 m apart so robots never overlap
-    removal: tuple[tuple[float, float, float], ...] = (
-        (-1.8, -2.15, math.pi / 2), (-0.8, -2.15, math.pi / 2), (-1.3, -2.15, math.pi / 2))
+    start_with_keeper: tuple[tuple[float, float, float], ...]
+    start_without_keeper: tuple[tuple[float, float, float], ...]
+    removal: tuple[tuple[float, float, float], ...]
     #: an unpenalised robot walks this far straight in before it plays again *(choice)*
     reentry_depth_m: float = 0.55
 
 
-TOUCH_LINE_SPOTS = TouchLineSpots()
+@dataclass(frozen=True)
+class TouchLineLayout:
+    """Where on its own touch line each robot stands, from the field's lines (any field size)."""
+
+    #: the goalkeeper starts level with the front of its goal area, the field players this far
+    #: from the centre line, the striker nearest (short walks in READY)
+    start_from_centre_m: tuple[float, float] = (0.8, 1.6)
+    start_inside_m: float = 0.15  # inside the touch line
+    #: removed robots stand just outside the touch line, facing in, 0.5 m apart (never overlapping):
+    #: the goalkeeper this far from its goal line, the field players this far from the centre line
+    keeper_removal_from_goal_line_m: float = 1.2
+    removal_from_centre_m: tuple[float, float] = (0.8, 1.3)
+    removal_outside_m: float = 0.15
+    reentry_depth_m: float = 0.55
+
+
+def touch_line_spots(field: FieldConfig = DEFAULT_FIELD, layout: TouchLineLayout = TouchLineLayout()) -> TouchLineSpots:
+    """The spots on `field`'s touch line of the own half (y < 0 in the attacking frame), facing in."""
+    hl, up = field.half_length_m, math.pi / 2
+    y_start, y_out = -(field.half_width_m - layout.start_inside_m), -(field.half_width_m + layout.removal_outside_m)
+    keeper = (-hl + field.goal_area_depth_m, y_start, up)
+    striker, supporter = ((-d, y_start, up) for d in layout.start_from_centre_m)
+    removal = ((-hl + layout.keeper_removal_from_goal_line_m, y_out, up),
+               *((-d, y_out, up) for d in layout.removal_from_centre_m))
+    # without a goalkeeper the field players take the spots nearest the centre
+    return TouchLineSpots((keeper, striker, supporter), (striker, supporter, keeper), removal, layout.reentry_depth_m)
+
+
+TOUCH_LINE_SPOTS = touch_line_spots()
 
 
 def goalkeeper_number(players_per_team: int) -> int:

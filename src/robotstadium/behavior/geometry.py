@@ -1,4 +1,5 @@
-"""Plane geometry the behavior needs: frames, the goal centre, and where to stand to kick.
+"""Plane geometry the behavior needs: the goal centre, where to stand to kick, and poses carried
+by odometry (frames and angle wrapping are robotstadium.geometry's).
 
 Field frame per SPEC section 1; robot frame: x forward, y left, on the ground under the torso.
 Every function is pure and takes the field map explicitly.
@@ -8,33 +9,17 @@ from __future__ import annotations
 
 import math
 
+from robotstadium import geometry as plane
 from robotstadium.field import FieldConfig, GoalColour
+from robotstadium.geometry import field_to_robot, robot_to_field, wrap_rad  # noqa: F401  (the behavior's names)
 from robotstadium.representations import Odometry, RobotPose
 
 Point = tuple[float, float]
 
 
-def wrap_rad(angle_rad: float) -> float:
-    """Angle wrapped into [-pi, pi)."""
-    return (angle_rad + math.pi) % (2.0 * math.pi) - math.pi
-
-
-def field_to_robot(pose: RobotPose, x_m: float, y_m: float) -> Point:
-    dx, dy = x_m - pose.x_m, y_m - pose.y_m
-    c, s = math.cos(pose.theta_rad), math.sin(pose.theta_rad)
-    return (c * dx + s * dy, -s * dx + c * dy)
-
-
-def robot_to_field(pose: RobotPose, x_m: float, y_m: float) -> Point:
-    c, s = math.cos(pose.theta_rad), math.sin(pose.theta_rad)
-    return (pose.x_m + c * x_m - s * y_m, pose.y_m + s * x_m + c * y_m)
-
-
 def odometry_delta(then: Odometry, now: Odometry) -> RobotPose:
     """The motion from `then` to `now`, written in the robot frame of `then` (as a relative pose)."""
-    c, s = math.cos(then.theta_rad), math.sin(then.theta_rad)
-    dx, dy = now.x_m - then.x_m, now.y_m - then.y_m
-    return RobotPose(c * dx + s * dy, -s * dx + c * dy, wrap_rad(now.theta_rad - then.theta_rad))
+    return RobotPose(*plane.odometry_delta(then, now))
 
 
 def carry_pose(pose: RobotPose, then: Odometry, now: Odometry) -> RobotPose:

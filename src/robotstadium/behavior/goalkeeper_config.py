@@ -7,7 +7,7 @@ from dataclasses import dataclass, field
 
 from robotstadium.behavior.field_player_config import FieldPlayerConfig
 from robotstadium.behavior.geometry import Point, goal_centre
-from robotstadium.field import FieldConfig, GoalColour
+from robotstadium.field import DEFAULT_FIELD, FieldConfig, GoalColour
 
 
 @dataclass(frozen=True)
@@ -19,7 +19,8 @@ class GoalkeeperConfig:
     shot_speed_mps: float = 0.35  # slower than this towards the goal: not a shot
     shot_horizon_s: float = 3.0  # a shot crossing the goal line later than this is not urgent
     shot_margin_m: float = 0.25  # a shot this far outside a post still counts
-    ball_deceleration_mps2: float = 0.6  # SPEC 4a: the ball's rolling deceleration on the carpet
+    #: the ball's rolling deceleration on the carpet (the field map's calibration)
+    ball_deceleration_mps2: float = DEFAULT_FIELD.ball.rolling_deceleration_mps2
     block_vy_mps: float = 0.10  # side-steps as fast as the walk allows (the motion clamps)
     block_timeout_s: float = 3.0
     stopped_speed_mps: float = 0.12  # slower than this: the shot is over

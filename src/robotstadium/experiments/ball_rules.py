@@ -20,6 +20,9 @@ from robotstadium.field import FieldConfig
 
 BallEventKind = Literal["goal_yellow", "goal_blue", "throw_in", "goal_kick", "corner_kick"]
 PLACE_INSIDE_M = 0.3
+#: a robot whose centre is this close to the ball's touched it (the foot reaches about 0.17 m
+#: ahead of the torso's centre, plus the ball's radius): who touched last decides set pieces
+BALL_TOUCH_DISTANCE_M = 0.2
 
 
 @dataclass(frozen=True)

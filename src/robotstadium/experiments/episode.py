@@ -64,7 +64,7 @@ def run_episode(cfg: EpisodeConfig, player_factory: Callable | None = None,
             truth = sim.truth()
             t = sim.time_s
             r, b = truth.robots[0], truth.ball
-            if math.hypot(b.x_m - r.x_m, b.y_m - r.y_m) < 0.25:
+            if math.hypot(b.x_m - r.x_m, b.y_m - r.y_m) < ball_rules.BALL_TOUCH_DISTANCE_M:
                 last_touch = cfg.attack
             if was_upright and not r.upright:
                 stats["falls"] += 1

@@ -35,7 +35,7 @@ class RefereeConfig:
     off_field_after_s: float = 5.0
     off_field_margin_m: float = 0.4
     goal_difference_limit: int = 10
-    touch_distance_m: float = 0.2  # a robot this close to the ball touched it
+    touch_distance_m: float = ball_rules.BALL_TOUCH_DISTANCE_M  # a robot this close to the ball touched it
     set_piece_s: float = 10.0  # how long a throw-in / goal kick / corner is announced
     players_per_team: int = 3
     field: FieldConfig = field(default_factory=lambda: DEFAULT_FIELD)

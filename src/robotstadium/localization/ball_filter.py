@@ -18,6 +18,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from robotstadium.field import DEFAULT_FIELD
 from robotstadium.localization.frames import robot_to_field, rotation_2d
 from robotstadium.representations import BallEstimate, BallPercept, RobotPose
 
@@ -26,9 +27,8 @@ _H = np.hstack([np.eye(2), np.zeros((2, 2))])
 
 @dataclass(frozen=True)
 class BallFilterConfig:
-    #: rolling friction on the carpet: 0.41-0.42 m/s^2 measured on the stadium's ball between 0.5
-    #: and 1.5 s after a push at 1.5-2 m/s (a calibration, as one would on a real carpet)
-    deceleration_mps2: float = 0.42
+    #: the ball's rolling deceleration on the carpet (the field map's calibration)
+    deceleration_mps2: float = DEFAULT_FIELD.ball.rolling_deceleration_mps2
     accel_noise_mps2: float = 0.5  # what the model misses: bumps, spin, feet touching it
     range_std_m: float = 0.02  # at the feet
     range_std_rel: float = 0.05  # grows with distance (the 5 % target)

@@ -17,7 +17,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from robotstadium.localization.triangulation import wrap_rad
+from robotstadium import geometry
+from robotstadium.geometry import wrap_rad
 from robotstadium.representations import Odometry
 
 
@@ -44,12 +45,11 @@ class SensorNoise:
 
 
 def odometry_delta(previous: Odometry, current: Odometry, max_step_m: float = math.inf) -> tuple[float, float, float]:
-    """The increment between two cumulative odometries, in the robot frame at `previous`."""
-    dx, dy = current.x_m - previous.x_m, current.y_m - previous.y_m
-    if math.hypot(dx, dy) > max_step_m:
+    """The increment between two cumulative odometries, in the robot frame at `previous`; none
+    when it is longer than `max_step_m` (a jump, not a step)."""
+    if math.hypot(current.x_m - previous.x_m, current.y_m - previous.y_m) > max_step_m:
         return 0.0, 0.0, 0.0
-    c, s = math.cos(previous.theta_rad), math.sin(previous.theta_rad)
-    return c * dx + s * dy, -s * dx + c * dy, float(wrap_rad(current.theta_rad - previous.theta_rad))
+    return geometry.odometry_delta(previous, current)
 
 
 def apply_motion(particles: np.ndarray, delta: tuple[float, float, float], noise: MotionNoise, rng: np.random.Generator,

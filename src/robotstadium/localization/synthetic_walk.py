@@ -11,6 +11,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from robotstadium import nao
 from robotstadium.localization.oracle import OracleConfig, OraclePerceptProvider, head_joint_angles
 from robotstadium.representations import Odometry
 
@@ -23,7 +24,7 @@ class Tick:
     percepts: tuple
 
 
-def walk(seed: int, duration_s: float = 20.0, start=(-1.0, -0.5, 0.3), dt_s: float = 0.01,
+def walk(seed: int, duration_s: float = 20.0, start=(-1.0, -0.5, 0.3), dt_s: float = nao.CONTROL_PERIOD_S,
          percept_every: int = 10, odo_scale: float = 1.08, odo_turn_bias_radps: float = 0.02,
          oracle: OracleConfig = OracleConfig()):
     """Walk forward at 0.15 m/s while turning slowly, sweeping the head in 40 deg steps."""

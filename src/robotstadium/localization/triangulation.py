@@ -23,14 +23,10 @@ from typing import Literal, Sequence
 import numpy as np
 
 from robotstadium.field import DEFAULT_FIELD, FieldConfig
+from robotstadium.geometry import wrap_rad
 from robotstadium.representations import Odometry, RobotPose
 
 Method = Literal["resection", "arc_prior", "arc_apex"]
-
-
-def wrap_rad(angle):
-    """Angle(s) wrapped into [-pi, pi)."""
-    return (np.asarray(angle) + math.pi) % (2.0 * math.pi) - math.pi
 
 
 @dataclass(frozen=True)

@@ -42,7 +42,7 @@ class Perturbation:
 @dataclass(frozen=True)
 class StadiumConfig:
     world: world.WorldConfig = dc_field(default_factory=world.WorldConfig)
-    control_timestep_s: float = 0.010
+    control_timestep_s: float = nao.CONTROL_PERIOD_S
     camera_fps: float = nao.CAMERA_FPS
     camera_width_px: int = nao.CAMERA_WIDTH_PX
     camera_height_px: int = nao.CAMERA_HEIGHT_PX

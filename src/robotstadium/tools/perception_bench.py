@@ -27,6 +27,7 @@ from robotstadium.perception.perceptor import perceive_image
 from robotstadium.representations import ActuatorCommand
 from robotstadium.tools import perception_scoring as score
 from robotstadium.tools.perception_walk import WalkRunConfig, filter_run
+from robotstadium.geometry import wrap_rad
 
 
 @dataclass(frozen=True)
@@ -40,10 +41,6 @@ class BenchConfig:
     pixel_noise_std: float = 0.0  # Gaussian noise added to every pixel (0-255 scale)
     walks: int = 3  # filter runs: about 6 s of computing each
     walk_duration_s: float = 10.0
-
-
-def _wrap(a: float) -> float:
-    return (a + math.pi) % (2 * math.pi) - math.pi
 
 
 def sample_scene(rng: np.random.Generator, k: int, cfg: BenchConfig):

@@ -21,14 +21,11 @@ from robotstadium.localization.landmarks import sightings_from_percepts
 from robotstadium.localization.triangulation import triangulate
 from robotstadium.perception import colour_table as ct
 from robotstadium.perception.perceptor import Perception
+from robotstadium.geometry import wrap_rad
 
 BALL_RANGE_M = 3.0
 BALL_MIN_VISIBLE_SHARE = 0.3
 BEARING_SLACK_RAD = math.radians(1.5)
-
-
-def _wrap(a: float) -> float:
-    return (a + math.pi) % (2 * math.pi) - math.pi
 
 
 def _near(seg: np.ndarray, u: float, v: float, label: int, radius: int = 1) -> bool:
@@ -80,13 +77,13 @@ def score_sample(k: int, result: Perception, seg: np.ndarray, truth, frame_ms: f
     for post in p.posts:
         match = None
         for t in truth_posts:
-            if t["colour"] == post.colour and abs(_wrap(post.bearing_rad - t["bearing"])) <= t["half_width"] + BEARING_SLACK_RAD:
+            if t["colour"] == post.colour and abs(wrap_rad(post.bearing_rad - t["bearing"])) <= t["half_width"] + BEARING_SLACK_RAD:
                 match = t
         ok = match is not None and post.side in (match["side"], "unknown")
         d = {"colour": post.colour, "side": post.side, "correct": bool(ok)}
         if ok:
             match["found"] = True
-            d["bearing_error_deg"] = math.degrees(abs(_wrap(post.bearing_rad - match["bearing"])))
+            d["bearing_error_deg"] = math.degrees(abs(wrap_rad(post.bearing_rad - match["bearing"])))
             if post.distance_m is not None:
                 d["distance_error_rel"] = abs(post.distance_m - match["distance"]) / match["distance"]
         detections.append(d)
@@ -100,7 +97,7 @@ def score_sample(k: int, result: Perception, seg: np.ndarray, truth, frame_ms: f
     tri = triangulate(sightings) if len(sightings) >= 2 else None
     if tri is not None:
         row["triangulation_error_m"] = math.hypot(tri.pose.x_m - me.x_m, tri.pose.y_m - me.y_m)
-        row["triangulation_error_deg"] = math.degrees(abs(_wrap(tri.pose.theta_rad - me.theta_rad)))
+        row["triangulation_error_deg"] = math.degrees(abs(wrap_rad(tri.pose.theta_rad - me.theta_rad)))
         row["triangulation_method"] = tri.method
     return row
 
@@ -120,7 +117,7 @@ def _score_beacons(p, view, seg: np.ndarray, to_robot) -> tuple[int, int, list[b
         truth[name] = (math.atan2(by - cam_y, bx - cam_x), math.atan2(f.beacon_diameter_m / 2, math.hypot(bx - cam_x, by - cam_y)))
         in_view += visible
         found += visible and any(b.name == name for b in p.beacons)
-    correct = [abs(_wrap(b.bearing_rad - truth[b.name][0])) <= truth[b.name][1] + BEARING_SLACK_RAD for b in p.beacons]
+    correct = [abs(wrap_rad(b.bearing_rad - truth[b.name][0])) <= truth[b.name][1] + BEARING_SLACK_RAD for b in p.beacons]
     return in_view, found, correct
 
 
