@@ -1,7 +1,8 @@
 """The paper's experiment: one robot, one ball, play until a goal or the time limit.
 
-The scenario owns the stadium and the referee's hand (ball moves, pushes, throw-ins); the player
-only ever gets SensorFrames and returns ActuatorCommands. Results are written as they come.
+The loop steps the player and the stadium; the rules (episode_rules.py: touches, goals, throw-ins,
+ball moves, shoves, falls) run after each step, as the match's referee does. The player only ever
+gets SensorFrames and returns ActuatorCommands. Results are written as they come.
 """
 
 from __future__ import annotations
@@ -12,10 +13,10 @@ from typing import Callable
 
 import numpy as np
 
-from robotstadium.experiments import ball_rules
-from robotstadium.experiments.episode_config import EpisodeConfig, draw_start, random_ball_spot, validate
-from robotstadium.experiments.recording import EpisodeRecorder
 from robotstadium.behavior.roles import ROLES
+from robotstadium.experiments.episode_config import EpisodeConfig, draw_start, validate
+from robotstadium.experiments.episode_rules import EpisodeRules
+from robotstadium.experiments.recording import EpisodeRecorder
 from robotstadium.player_interface import PlayerContext
 from robotstadium.player_registry import build_player
 from robotstadium.stadium.simulation import Placement, Simulation, StadiumConfig
@@ -41,15 +42,9 @@ def run_episode(cfg: EpisodeConfig, player_factory: Callable | None = None,
     sim = Simulation(StadiumConfig(world=WorldConfig(field=cfg.field)))
     frames = sim.reset(cfg.seed, [Placement(*robot, lying=cfg.start_fallen)], ball_xy_m=ball)
     player = player_factory() if player_factory is not None else build_player(cfg.player, episode_context(cfg))
-    rng = np.random.default_rng([cfg.seed, 13])
     recorder = EpisodeRecorder(cfg.out_dir, video=cfg.video, field=cfg.field)
-    stats = {"falls": 0, "ball_moves": 0, "pushes": 0, "throw_ins": 0}
-    outcome, goal_time = "timeout", None
+    rules = EpisodeRules(cfg, recorder)
     loc_errors: list[float] = []
-    next_move = cfg.move_ball_every_s or math.inf
-    next_push = cfg.push_every_s or math.inf
-    was_upright = cfg.start_fallen is None
-    last_touch = None
     dt = sim.config.control_timestep_s
     error = None
     try:
@@ -57,41 +52,16 @@ def run_episode(cfg: EpisodeConfig, player_factory: Callable | None = None,
             try:
                 command = player.step(frames[0])
             except Exception as exc:  # the player's failure ends its run, never the evaluation
-                outcome, error = "error", f"{type(exc).__name__}: {exc}"
+                rules.outcome, error = "error", f"{type(exc).__name__}: {exc}"
                 recorder.event("player_error", sim.time_s, {"error": error})
                 break
             frames = sim.step([command])
             truth = sim.truth()
             t = sim.time_s
-            r, b = truth.robots[0], truth.ball
-            if math.hypot(b.x_m - r.x_m, b.y_m - r.y_m) < ball_rules.BALL_TOUCH_DISTANCE_M:
-                last_touch = cfg.attack
-            if was_upright and not r.upright:
-                stats["falls"] += 1
-            was_upright = r.upright
-            event = ball_rules.ball_out(cfg.field, t, b.x_m, b.y_m, b.z_m, last_touch)
-            if event is not None:
-                recorder.event(event.kind, t, {"x_m": event.x_m, "y_m": event.y_m})
-                if event.kind in ("goal_yellow", "goal_blue"):
-                    outcome = "goal" if event.kind == f"goal_{cfg.attack}" else "own_goal"
-                    goal_time = t
-                    recorder.tick(sim, player, truth, force_frame=True)
-                    break
-                sim.place_ball(*event.replace_xy_m)
-                stats["throw_ins"] += 1
-            if t >= next_move:
-                next_move += cfg.move_ball_every_s
-                x, y = random_ball_spot(rng, cfg, r.x_m, r.y_m)
-                sim.place_ball(x, y)
-                stats["ball_moves"] += 1
-                recorder.event("ball_moved", t, {"x_m": x, "y_m": y})
-            if t >= next_push:
-                next_push += cfg.push_every_s
-                angle = rng.uniform(-math.pi, math.pi)
-                mag = rng.uniform(*cfg.push_force_n)
-                sim.push(0, (mag * math.cos(angle), mag * math.sin(angle), 0.0), 0.1)
-                stats["pushes"] += 1
-                recorder.event("push", t, {"force_n": round(mag, 1), "angle_deg": round(math.degrees(angle), 1)})
+            if rules.after_step(sim, truth):
+                recorder.tick(sim, player, truth, force_frame=True)
+                break
+            r = truth.robots[0]
             pose = debug.pose if (debug := getattr(player, "debug", None)) is not None else None
             if pose is not None and pose.valid and int(round(t / dt)) % 10 == 0:
                 loc_errors.append(math.hypot(pose.x_m - r.x_m, pose.y_m - r.y_m))
@@ -100,6 +70,7 @@ def run_episode(cfg: EpisodeConfig, player_factory: Callable | None = None,
                 on_tick(t)
     finally:
         counts, get_ups = _event_counts(player)
+        outcome, goal_time, stats = rules.outcome, rules.goal_time_s, rules.stats
         summary = {
             "scored": outcome == "goal",
             "outcome": outcome,
