@@ -6,12 +6,9 @@ import sys
 
 import typer
 
-from robotstadium.errors import EXIT_BAD_INPUT, BadInput, fail
+from robotstadium.errors import EXIT_BAD_INPUT, BadInput, fail  # noqa: F401  (fail: one place, errors.py)
 
 app = typer.Typer(add_completion=False, no_args_is_help=True, help="A Nao soccer player and its MuJoCo stadium.")
-
-#: kept for the command modules that still import it from here
-UsageError = BadInput
 
 
 def _register() -> None:
