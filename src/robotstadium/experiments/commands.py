@@ -197,6 +197,7 @@ def match(
 
     from robotstadium.config import record
     from robotstadium.experiments.match import MatchConfig, run_match
+    from robotstadium.field import DEFAULT_FIELD
     from robotstadium.player_interface import PlayerContext
 
     configuration = effective(config_file, sets, {
@@ -204,6 +205,9 @@ def match(
         "match.camera_fps": camera_fps, "match.brain_processes": brain_processes, "match.team_a": team_a,
         "match.team_b": team_b})
     m = configuration.match
+    if configuration.field != DEFAULT_FIELD:
+        _fail("field: a match is played on the default field only (its kick-off spots and the stadium "
+              "it builds are the default field's); the field section reaches run and eval")
     half_s, players_per_team, brain_processes = m.half_s, m.players_per_team, m.brain_processes
     if brain_processes is None:
         brain_processes = min(2 * players_per_team - 1, max(0, (os.cpu_count() or 1) - 1))
