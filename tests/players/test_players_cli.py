@@ -115,3 +115,22 @@ def test_in_a_match_the_other_robots_play_on_when_one_player_raises(raising, tmp
     assert summary["players"] == {"team_a": "team", "team_b": f"{raising}:make"}
     assert set(summary["player_errors"]) == {"1"}
     assert summary["player_errors"]["1"]["error"] == "RuntimeError: my automaton broke"
+
+
+def test_a_player_without_debug_runs_records_and_is_summarised(tmp_path):
+    from robotstadium.builtin_players import paper
+    from robotstadium.experiments.episode import EpisodeConfig, run_episode
+    from robotstadium.player_interface import PlayerContext
+
+    class Quiet:  # only step(): no state, no pose, no events to show
+        def __init__(self):
+            self._inner = paper(PlayerContext())
+
+        def step(self, frame):
+            return self._inner.step(frame)
+
+    summary = run_episode(EpisodeConfig(seed=4, time_limit_s=1.0, video=False, out_dir=tmp_path), player_factory=Quiet)
+    assert summary["outcome"] == "timeout" and summary["sim_time_s"] == 1.0
+    assert summary["transition_counts"] == {} and summary["get_ups"] is None
+    assert summary["localization_error_m_median"] is None
+    assert (tmp_path / "field.png").exists() and (tmp_path / "trace.jsonl").exists()
