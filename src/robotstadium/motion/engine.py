@@ -19,6 +19,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from robotstadium import nao
+from robotstadium.geometry import min_jerk
 from robotstadium.motion.engine_requests import RequestLimits, clamp_request, relative_target
 from robotstadium.motion.fall_detector import FallDetector, FallDetectorConfig, protective_command
 from robotstadium.motion.get_up import GetUp, GetUpConfig
@@ -31,13 +32,12 @@ from robotstadium.motion.poses import STAND_POSE_RAD
 from robotstadium.motion.step_adjust import CapturePointEstimator
 from robotstadium.motion.walk import WalkConfig, WalkGenerator
 from robotstadium.motion.walk_balance import BalanceConfig, BalanceFeedback
-from robotstadium.motion.walk_timeline import min_jerk
 from robotstadium.representations import ActuatorCommand, MotionRequest, MotionStatus, SensorFrame
 
 
 #: Standing, a shove is met by the ankles: their pitch and roll follow the torso's tilt and its
 #: rate, as the walk's feedback does for its stance leg. Measured on 0.1 s pushes in seeded random
-#: directions on a standing robot (2026-12-12): without it 9 of 36 (15-25 N) and 32 of 60 (20-30 N)
+#: directions on a standing robot: without it 9 of 36 (15-25 N) and 32 of 60 (20-30 N)
 #: toppled, with it 5 of 36 and 25 of 60 (25 N: 10 -> 3 of 20; 20 N and 30 N unchanged).
 STAND_BALANCE = BalanceConfig(ankle_pitch_gyro_gain=0.1, ankle_roll_gyro_gain=0.1, hip_roll_gyro_gain=0.0,
                               ankle_pitch_tilt_gain=0.5, ankle_roll_tilt_gain=0.5, max_correction_rad=0.25,

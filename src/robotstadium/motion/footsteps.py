@@ -17,6 +17,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from robotstadium.geometry import wrap_rad
+
 
 @dataclass(frozen=True)
 class Pose2D:
@@ -49,13 +51,9 @@ class Pose2D:
         return np.array([self.x_m, self.y_m])
 
 
-def wrap_angle(angle_rad: float) -> float:
-    return (angle_rad + math.pi) % (2 * math.pi) - math.pi
-
-
 def interpolate_pose(a: Pose2D, b: Pose2D, fraction: float) -> Pose2D:
     return Pose2D(a.x_m + (b.x_m - a.x_m) * fraction, a.y_m + (b.y_m - a.y_m) * fraction,
-                  a.theta_rad + wrap_angle(b.theta_rad - a.theta_rad) * fraction)
+                  a.theta_rad + wrap_rad(b.theta_rad - a.theta_rad) * fraction)
 
 
 @dataclass(frozen=True)

@@ -25,6 +25,7 @@ from typing import Literal
 import numpy as np
 
 from robotstadium import nao
+from robotstadium.geometry import min_jerk
 from robotstadium.motion.poses import STAND_POSE_RAD
 from robotstadium.representations import ActuatorCommand, SensorFrame
 
@@ -150,7 +151,7 @@ def _profile(tau: float, interpolation: Interpolation) -> float:
     tau = min(max(tau, 0.0), 1.0)
     if interpolation == "linear":
         return tau
-    return tau * tau * tau * (10.0 - 15.0 * tau + 6.0 * tau * tau)  # minimum jerk
+    return min_jerk(tau)
 
 
 class KeyframePlayer:

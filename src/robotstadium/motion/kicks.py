@@ -35,7 +35,7 @@ class KickGeometry:
 
 
 #: right-foot kicks; the left ones mirror y and the direction. The forward kick's box is measured
-#: with the ball placed on a grid before a standing robot (seed 0, 2026-12-12): from x 0.125 to
+#: with the ball placed on a grid before a standing robot: from x 0.125 to
 #: 0.175 m and y -0.052 to -0.008 m every kick went 3.2-3.75 m within 4.7 deg of straight; at
 #: y -0.08 it went 18-24 deg to the right, at y +0.02 30-35 deg to the left, at x 0.21 hardly at
 #: all. The side kick's spot was only ever tried within a centimetre.

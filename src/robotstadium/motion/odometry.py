@@ -16,14 +16,16 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from robotstadium import nao
+from robotstadium.geometry import wrap_rad
+from robotstadium.motion.footsteps import Pose2D
 from robotstadium.motion.leg_fk import LegKinematics
-from robotstadium.motion.footsteps import Pose2D, wrap_angle
 from robotstadium.representations import Odometry, SensorFrame
 
 
 @dataclass(frozen=True)
 class OdometryConfig:
-    dt_s: float = 0.01
+    dt_s: float = nao.CONTROL_PERIOD_S
     use_gyro_heading: bool = True  # False: heading from the support-foot kinematics only
 
 
@@ -70,9 +72,9 @@ class OdometryEstimator:
         self._last_time_s = frame.time_s
         sole = self._sole_from_torso(frame, self.support)
         if self.config.use_gyro_heading:
-            theta = wrap_angle(self.pose.theta_rad + self._yaw_rate(frame) * dt)
+            theta = wrap_rad(self.pose.theta_rad + self._yaw_rate(frame) * dt)
         else:
-            theta = wrap_angle(self.support_world.theta_rad - sole.theta_rad)
+            theta = wrap_rad(self.support_world.theta_rad - sole.theta_rad)
         c, s = math.cos(theta), math.sin(theta)
         x = self.support_world.x_m - (c * sole.x_m - s * sole.y_m)
         y = self.support_world.y_m - (s * sole.x_m + c * sole.y_m)

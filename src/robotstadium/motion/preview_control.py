@@ -16,12 +16,14 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.linalg import solve_discrete_are
 
+from robotstadium import nao
+
 GRAVITY_MPS2 = 9.81
 
 
 @dataclass(frozen=True)
 class PreviewConfig:
-    dt_s: float = 0.01  # the control tick (SPEC 4: 100 Hz)
+    dt_s: float = nao.CONTROL_PERIOD_S
     preview_s: float = 1.6  # SPEC 4a: the preview that walked
     com_height_m: float = 0.26  # replaced by the walk with the stance's own CoM height
     q_zmp_error: float = 1.0

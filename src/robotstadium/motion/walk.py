@@ -18,7 +18,8 @@ from dataclasses import dataclass, field, replace
 
 import numpy as np
 
-from robotstadium import kinematics
+from robotstadium import kinematics, nao
+from robotstadium.geometry import wrap_rad
 from robotstadium.motion import footsteps as fs
 from robotstadium.motion.footsteps import Pose2D, StepLimits, StepSize
 from robotstadium.motion.leg_fk import LegKinematics
@@ -33,7 +34,7 @@ from robotstadium.representations import SensorFrame
 
 @dataclass(frozen=True)
 class WalkConfig:
-    dt_s: float = 0.01
+    dt_s: float = nao.CONTROL_PERIOD_S
     # 9 cm steps (footsteps.StepLimits) every 0.28 s walk 0.31 m/s steady; at 0.36 s 0.24, and
     # 10 cm steps slipped more than they gained (0.25-0.31 m/s, odometry off up to 0.09 m)
     step_duration_s: float = 0.28
@@ -206,7 +207,7 @@ class WalkGenerator:
                 bearing = math.atan2(rem.y_m, rem.x_m)
                 forward = min(distance, cfg.limits.forward_m) * max(0.0, math.cos(bearing)) ** 2
                 return StepSize(forward, 0.0, bearing * cfg.heading_gain)
-            theta = fs.wrap_angle(rem.theta_rad)
+            theta = wrap_rad(rem.theta_rad)
             if abs(theta) < cfg.arrive_tolerance_rad:
                 theta = 0.0
             return StepSize(rem.x_m, rem.y_m, theta)
@@ -314,7 +315,7 @@ class WalkGenerator:
 
     @property
     def heading_error_rad(self) -> float:
-        return fs.wrap_angle(self.heading_goal_rad - self._measured_heading)
+        return wrap_rad(self.heading_goal_rad - self._measured_heading)
 
     # --- the tick -------------------------------------------------------------------------------
     def step(self, frame: SensorFrame, odometry: Pose2D) -> WalkOutput:
@@ -345,13 +346,13 @@ class WalkGenerator:
             self.timeline = self._plan(self.t_s)
         ramp = min(1.0, self.t_s / max(self._hold_s + self._shift_s, 1e-6))
         left, right, _, _, _ = self.timeline.feet_at(self.t_s, self.left, self.right)
-        self._adjust_landing(frame, cfg.torso_pitch_rad * ramp, left.theta_rad + 0.5 * fs.wrap_angle(right.theta_rad - left.theta_rad))
+        self._adjust_landing(frame, cfg.torso_pitch_rad * ramp, left.theta_rad + 0.5 * wrap_rad(right.theta_rad - left.theta_rad))
         tl = self.timeline
         n = cfg.preview.preview_ticks + 1
         com_xy = self.preview.step(self._reference(tl, n))
         left, right, lift_l, lift_r, swinging = tl.feet_at(self.t_s, self.left, self.right)
         height = self.start_height_m + (cfg.torso_height_m - self.start_height_m) * ramp
-        yaw = left.theta_rad + 0.5 * fs.wrap_angle(right.theta_rad - left.theta_rad)
+        yaw = left.theta_rad + 0.5 * wrap_rad(right.theta_rad - left.theta_rad)
         adjust = self.balance.update(frame, swinging)
         rot = _rz(yaw) @ _ry(cfg.torso_pitch_rad * ramp)  # lean in as the torso lowers, no jolt
         foot_l, foot_r = _foot_matrix(left, lift_l), _foot_matrix(right, lift_r)

@@ -25,7 +25,7 @@ class BalanceConfig:
     hip_roll_gyro_gain: float = 0.1
     # A shove while walking is met by the tilt as well as its rate, through a fast filter: pushed
     # 0.1 s at 15-25 N in random directions, 30 of 96 walking robots toppled, 37 of 96 without
-    # (gain 0, filter 0.3 s, limit 0.15 rad); straight walks and their speed unchanged (2026-12-12)
+    # (gain 0, filter 0.3 s, limit 0.15 rad); straight walks and their speed unchanged
     ankle_pitch_tilt_gain: float = 0.3
     # side steps rolled a perturbed robot onto a foot's outer edge (12 deg, then a fall); the
     # roll itself, not only its rate, brings it back
@@ -47,7 +47,7 @@ _IDX = {n: nao.JOINT_INDEX[n] for n in nao.JOINT_NAMES}
 
 
 class BalanceFeedback:
-    def __init__(self, config: BalanceConfig = BalanceConfig(), dt_s: float = 0.01) -> None:
+    def __init__(self, config: BalanceConfig = BalanceConfig(), dt_s: float = nao.CONTROL_PERIOD_S) -> None:
         self.config = config
         self.dt_s = dt_s
         self.reset()

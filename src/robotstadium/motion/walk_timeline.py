@@ -12,6 +12,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from robotstadium.geometry import min_jerk
 from robotstadium.motion.footsteps import Footstep, Pose2D, interpolate_pose
 
 
@@ -37,12 +38,6 @@ class TimelineConfig:
     def lift_m(self, step_length_m: float) -> float:
         share = min(1.0, max(0.0, (abs(step_length_m) - self.short_step_m) / (self.long_step_m - self.short_step_m)))
         return self.step_height_m + (self.long_step_height_m - self.step_height_m) * share
-
-
-def min_jerk(fraction: float) -> float:
-    """0..1 with zero velocity and acceleration at both ends."""
-    s = min(1.0, max(0.0, fraction))
-    return s * s * s * (10.0 - 15.0 * s + 6.0 * s * s)
 
 
 def cosine_ease(fraction: float) -> float:

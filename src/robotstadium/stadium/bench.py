@@ -11,7 +11,7 @@ import mujoco
 import numpy as np
 
 from robotstadium import nao
-from robotstadium.motion.poses import STAND_POSE_RAD
+from robotstadium.nao import STAND_POSE_RAD
 from robotstadium.representations import ActuatorCommand
 from robotstadium.stadium.simulation import Placement, Simulation, StadiumConfig
 

@@ -125,7 +125,7 @@ class Simulation:
     # --- reset ---------------------------------------------------------------------------------
     def reset(self, seed: int, placements: list[Placement] | None = None, ball_xy_m: tuple[float, float] = (0.0, 0.0),
               joint_angles_rad: np.ndarray | None = None) -> list[SensorFrame]:
-        from robotstadium.motion.poses import STAND_POSE_RAD  # the default stance, a plain array
+        from robotstadium.nao import STAND_POSE_RAD  # the default stance, a plain array
 
         field_cfg = self.config.world.field
         placements = placements or [Placement(-1.0 - 0.5 * i, 0.0, 0.0) for i in range(self.robot_count)]

@@ -30,7 +30,7 @@ def _walk_section(out_dir: Path | None, seed: int, trials: int, log: Callable[[s
 def _keyframe_section(out_dir: Path | None, seed: int, trials: int, log: Callable[[str], None]) -> dict:
     from robotstadium.tools.motion_bench_keyframes import KeyframeBenchConfig, bench_keyframes
 
-    # 10 kicks of each kind and 10 falls from each side (issue 3 item 8), fewer when asked
+    # 10 kicks of each kind and 10 falls from each side, fewer when asked
     config = KeyframeBenchConfig(kicks_per_kind=min(10, trials), falls_per_side=min(10, trials))
     return bench_keyframes(out_dir, seed, config, log=log)
 
