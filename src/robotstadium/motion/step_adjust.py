@@ -40,6 +40,10 @@ class StepAdjustConfig:
     max_forward_m: float = 0.08  # beyond the planned landing, in the walk frame
     max_backward_m: float = 0.06
     max_outward_m: float = 0.08  # away from the support foot
+    # Turning and side steps rock the body more than walking straight (side p95 3.4-4.1 cm
+    # at 0.5 rad/s with 3.5 cm/s sideways): the dead bands widen by this times the step's share
+    # of its turn and side limits, or the adjustment chases the gait's own sway.
+    turning_band_gain: float = 2.0
     min_width_m: float = 0.085  # the swing foot never comes nearer the support foot than this
     latest_phase: float = 0.95  # a later change would jerk the foot: the next step takes it
     bias_filter_s: float = 1.0  # the running mean taken off the acceleration surplus
@@ -101,15 +105,17 @@ def _beyond(value: float, band: float) -> float:
 
 
 def adjusted_landing(nominal: Pose2D, support: Pose2D, swing_side: str, error: CaptureError,
-                     config: StepAdjustConfig) -> Pose2D:
+                     config: StepAdjustConfig, sway_share: float = 0.0) -> Pose2D:
     """The nominal landing moved by the capture error beyond the dead band, within reach.
 
+    sway_share: the step's turn and side motion as a share of their limits (0 walking straight).
     The support foot's axes stand for the torso's (they differ by the step's half turn at most):
     forward/backward along it, outward away from it, and never nearer than `min_width_m`
     sideways (the feet do not cross).
     """
-    dx = config.gain * _beyond(error.forward_m, config.dead_band_forward_m)
-    dy = config.gain * _beyond(error.left_m, config.dead_band_side_m)
+    widen = 1.0 + config.turning_band_gain * sway_share
+    dx = config.gain * _beyond(error.forward_m, config.dead_band_forward_m * widen)
+    dy = config.gain * _beyond(error.left_m, config.dead_band_side_m * widen)
     if dx == 0.0 and dy == 0.0:
         return nominal
     sign = 1.0 if swing_side == "left" else -1.0

@@ -287,7 +287,9 @@ class WalkGenerator:
             return
         st = current.step
         nominal = fs.landing(st.support, st.swing_side, st.size, self.config.limits)
-        land = adjusted_landing(nominal, st.support, st.swing_side, error, cfg)
+        lim = self.config.limits
+        sway = min(1.0, math.hypot(st.size.sy_m / lim.side_m, st.size.stheta_rad / lim.turn_rad))
+        land = adjusted_landing(nominal, st.support, st.swing_side, error, cfg, sway)
         if float(np.hypot(*(land.xy - st.swing_to.xy))) < cfg.replan_change_m:
             return
         moved = replace(current, step=replace(st, swing_to=land))
