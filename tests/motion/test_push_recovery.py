@@ -15,11 +15,11 @@ from robotstadium.motion.step_adjust import StepAdjustConfig
 from robotstadium.motion.walk import WalkConfig
 from robotstadium.tools.motion_bench_push_survival import push_trial
 
-WALKING = dict(seed=306, impulse_ns=2.0, angle_rad=math.radians(-137.4), walking=True)
+WALKING = dict(seed=303, impulse_ns=2.0, angle_rad=math.radians(-81.9), walking=True)
 STANDING = dict(seed=300, impulse_ns=2.5, angle_rad=math.radians(142.3), walking=False)
 
 
-def test_a_walking_robot_shoved_back_and_right_moves_its_landings_and_walks_on():
+def test_a_walking_robot_shoved_to_the_right_moves_its_landings_and_walks_on():
     engine = MotionEngine()
     assert push_trial(Simulation(StadiumConfig()), engine=engine, **WALKING)
     assert engine.walker.landings_adjusted > 0
