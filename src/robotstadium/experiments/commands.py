@@ -24,6 +24,28 @@ def _floats(text: str, count: int, name: str) -> tuple[float, ...]:
     return values
 
 
+def _video_config(size: str, fps: float):
+    from robotstadium.experiments.video import VideoConfig, parse_video_size, validate_video
+
+    try:
+        cfg = VideoConfig(size_px=parse_video_size(size), fps=fps)
+        validate_video(cfg)
+    except ValueError as exc:
+        _fail(str(exc))
+    return cfg
+
+
+def _check_viewer(wanted: bool) -> None:
+    if not wanted:
+        return
+    from robotstadium.replay.live_viewer import ViewerUnavailable, check_display
+
+    try:
+        check_display()
+    except ViewerUnavailable as exc:
+        _fail(str(exc))
+
+
 def run(
     seed: int = typer.Option(0, "--seed", help="draws robot and ball positions when not given"),
     robot: Optional[str] = typer.Option(None, "--robot", help="X,Y,DEG: robot position (m) and heading (deg)"),
@@ -35,6 +57,10 @@ def run(
     attack: str = typer.Option("yellow", "--attack", help="yellow|blue: the goal to score in"),
     out: Optional[Path] = typer.Option(None, "--out", help="folder for video, trace, plot, summary"),
     no_video: bool = typer.Option(False, "--no-video", help="skip the video"),
+    video_size: str = typer.Option("1280x720", "--video-size", help="WIDTHxHEIGHT of the video in pixels"),
+    video_fps: float = typer.Option(25.0, "--video-fps", help="frames per second of the video"),
+    record: bool = typer.Option(True, "--record/--no-record", help="write replay.rrd (open it with `robotstadium replay`)"),
+    viewer: bool = typer.Option(False, "--viewer", help="MuJoCo's interactive viewer beside the simulation (needs a screen)"),
     json_out: bool = typer.Option(False, "--json", help="print the summary as JSON on the last line"),
 ) -> None:
     """Play the paper's experiment: one robot scores from any start, until a goal or the time limit."""
@@ -48,13 +74,16 @@ def run(
         robot_pose = (x, y, math.radians(deg))
     ball_xy = _floats(ball, 2, "--ball") if ball is not None else None
     out_dir = out or Path("runs") / time.strftime("%Y%m%d-%H%M%S")
+    video_config = _video_config(video_size, video_fps)
     cfg = EpisodeConfig(seed=seed, robot_pose=robot_pose, ball_xy_m=ball_xy, start_fallen=start_fallen,
                         time_limit_s=time_limit, move_ball_every_s=move_ball_every, push_every_s=push_every,
-                        attack=attack, video=not no_video, out_dir=out_dir)
+                        attack=attack, video=not no_video, out_dir=out_dir, video_config=video_config,
+                        record=record, viewer=viewer)
     try:
         validate(cfg)
     except ValueError as exc:
         _fail(str(exc))
+    _check_viewer(viewer)
     try:
         with Progress(TextColumn("[bold]run"), BarColumn(), TextColumn("{task.completed:.0f}/{task.total:.0f} s sim"),
                       TimeElapsedColumn(), transient=True, console=__import__("rich.console").console.Console(stderr=True)) as bar:

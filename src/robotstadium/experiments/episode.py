@@ -16,6 +16,7 @@ import numpy as np
 
 from robotstadium.experiments import ball_rules
 from robotstadium.experiments.recording import EpisodeRecorder
+from robotstadium.experiments.video import VideoConfig, validate_video
 from robotstadium.field import DEFAULT_FIELD, FieldConfig
 from robotstadium.stadium.simulation import Placement, Simulation, StadiumConfig
 
@@ -35,6 +36,9 @@ class EpisodeConfig:
     push_force_n: tuple[float, float] = (10.0, 30.0)
     attack: str = "yellow"
     video: bool = True
+    video_config: VideoConfig = field(default_factory=VideoConfig)
+    record: bool = False  # replay.rrd (the run command turns it on)
+    viewer: bool = False  # MuJoCo's interactive viewer beside the simulation
     out_dir: Path | None = None
     field: FieldConfig = field(default_factory=lambda: DEFAULT_FIELD)
 
@@ -42,6 +46,8 @@ class EpisodeConfig:
 def validate(cfg: EpisodeConfig) -> None:
     """Bad input raises ValueError naming the value."""
     f = cfg.field
+    if cfg.video:
+        validate_video(cfg.video_config)
     if cfg.attack not in ("yellow", "blue"):
         raise ValueError(f"--attack must be yellow or blue, got {cfg.attack!r}")
     if not (math.isfinite(cfg.time_limit_s) and 0 < cfg.time_limit_s <= 3600):
@@ -90,7 +96,8 @@ def run_episode(cfg: EpisodeConfig, player_factory: Callable | None = None,
     frames = sim.reset(cfg.seed, [Placement(*robot, lying=cfg.start_fallen)], ball_xy_m=ball)
     player = (player_factory or (lambda: Player(PlayerConfig(attack=cfg.attack))))()
     rng = np.random.default_rng([cfg.seed, 13])
-    recorder = EpisodeRecorder(cfg.out_dir, video=cfg.video, field=cfg.field)
+    recorder = EpisodeRecorder(cfg.out_dir, video=cfg.video, field=cfg.field, record=cfg.record, viewer=cfg.viewer,
+                               video_config=cfg.video_config)
     stats = {"falls": 0, "ball_moves": 0, "pushes": 0, "throw_ins": 0}
     outcome, goal_time = "timeout", None
     loc_errors: list[float] = []
@@ -117,7 +124,7 @@ def run_episode(cfg: EpisodeConfig, player_factory: Callable | None = None,
                 if event.kind in ("goal_yellow", "goal_blue"):
                     outcome = "goal" if event.kind == f"goal_{cfg.attack}" else "own_goal"
                     goal_time = t
-                    recorder.tick(sim, player, truth, force_frame=True)
+                    recorder.tick(sim, player, truth, force_frame=True, frames=frames)
                     break
                 sim.place_ball(*event.replace_xy_m)
                 stats["throw_ins"] += 1
@@ -137,7 +144,7 @@ def run_episode(cfg: EpisodeConfig, player_factory: Callable | None = None,
             pose = player.debug.pose
             if pose.valid and int(round(t / dt)) % 10 == 0:
                 loc_errors.append(math.hypot(pose.x_m - r.x_m, pose.y_m - r.y_m))
-            recorder.tick(sim, player, truth)
+            recorder.tick(sim, player, truth, frames=frames)
             if on_tick is not None:
                 on_tick(t)
     finally:

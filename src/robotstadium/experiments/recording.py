@@ -1,17 +1,22 @@
-"""What an episode leaves behind, written as it goes: trace.jsonl, video.mp4, field.png, summary.json."""
+"""What an episode leaves behind, written as it goes: trace.jsonl, video.mp4, replay.rrd, field.png,
+summary.json."""
 
 from __future__ import annotations
 
 import json
+import math
 from pathlib import Path
 
 import cv2
 import numpy as np
 
+from robotstadium.experiments.video import Panel, VideoConfig, VideoWriter
 from robotstadium.field import FieldConfig
+from robotstadium.replay.minds import MindProbe
 
-VIDEO_FPS = 10.0
-VIDEO_SIZE = (640, 480)
+#: how often the path of the field plot is sampled (per simulated second)
+PATH_SAMPLE_HZ = 10.0
+GOAL_EVENTS = ("goal_yellow", "goal_blue")
 STATE_COLOURS = {"E1": "tab:blue", "E2": "tab:cyan", "E3": "tab:olive", "E4": "tab:purple", "E5": "tab:green",
                  "E6": "tab:orange", "E7": "tab:red", "E8": "black"}
 
@@ -36,61 +41,110 @@ def draw_detections(image_rgb: np.ndarray, percepts) -> np.ndarray:
 
 
 class EpisodeRecorder:
-    def __init__(self, out_dir: Path | None, video: bool = True, field: FieldConfig | None = None) -> None:
+    """Everything an episode leaves behind, fed once per control tick: the trace, the path for
+    the field plot, the video, the Rerun replay and the live viewer (each only when asked for)."""
+
+    def __init__(self, out_dir: Path | None, video: bool = True, field: FieldConfig | None = None,
+                 record: bool = False, viewer: bool = False, video_config: VideoConfig = VideoConfig()) -> None:
         self.out_dir = Path(out_dir) if out_dir is not None else None
         self.field = field or FieldConfig()
         self.path: list[tuple] = []  # (t, true x, y, est x, y, valid, ball x, y, state)
         self._next_sample_s = 0.0
-        self._writer = None
+        self._video = video
+        self._video_config = video_config
+        self._record = record
+        self._viewer_wanted = viewer
+        self._writer: VideoWriter | None = None
+        self._replay = None
+        self._viewer = None
+        self._probe = MindProbe()
+        self._started = False
         self._trace = None
         self._seen_transitions = 0
+        self.replay_summary: dict | None = None
+        self._goals = {kind: 0 for kind in GOAL_EVENTS}
         if self.out_dir is None:
             return
         self.out_dir.mkdir(parents=True, exist_ok=True)
         self._trace = open(self.out_dir / "trace.jsonl", "w", buffering=1)
-        if video:
-            import imageio.v2 as imageio
 
-            self._writer = imageio.get_writer(self.out_dir / "video.mp4", fps=VIDEO_FPS, codec="libx264",
-                                              quality=6, macro_block_size=16, ffmpeg_log_level="error")
+    def _start(self, sim) -> None:
+        """The video, replay and viewer need the stadium's model: opened at the first tick."""
+        self._started = True
+        if self._viewer_wanted:
+            from robotstadium.replay.live_viewer import LiveViewer
+
+            self._viewer = LiveViewer(sim.model, sim.data)
+        if self.out_dir is None:
+            return
+        if self._video:
+            self._writer = VideoWriter(self.out_dir / "video.mp4", sim.model, self._video_config)
+        if self._record:
+            from robotstadium.replay.layout import replay_blueprint
+            from robotstadium.replay.recorder import ReplayRecorder
+
+            self._replay = ReplayRecorder(self.out_dir / "replay.rrd", sim, ["r0"],
+                                          blueprint=replay_blueprint(sim.robot_count))
+            self._replay.set_score(sim.time_s, {f"{k[5:]}_goal": v for k, v in self._goals.items()})
 
     def event(self, kind: str, time_s: float, data: dict) -> None:
         if self._trace:
             self._trace.write(json.dumps({"t": round(time_s, 3), "event": kind, **data}) + "\n")
+        if self._replay is not None:
+            self._replay.event(time_s, kind, data)
+            if kind in GOAL_EVENTS:
+                self._goals[kind] += 1
+                self._replay.set_score(time_s, {f"{k[5:]}_goal": v for k, v in self._goals.items()})
 
-    def tick(self, sim, player, truth, force_frame: bool = False) -> None:
+    def tick(self, sim, player, truth, force_frame: bool = False, frames=None) -> None:
+        if not self._started:
+            self._start(sim)
         debug = player.debug
         log = debug.transitions
         if self._trace:
             for rec in log[self._seen_transitions:]:
                 self._trace.write(json.dumps({"transition": rec.to_json()} if hasattr(rec, "to_json") else {"transition": str(rec)}) + "\n")
         self._seen_transitions = len(log)
+        if self._replay is not None:
+            self._replay.tick(sim, frames or [], [self._probe(player)], force_frame=force_frame)
+        if self._viewer is not None:
+            self._viewer.sync()
+        if self._writer is not None and (self._writer.due(truth.time_s) or force_frame):
+            self._writer.add(sim.data, self._panel(debug, truth))
         if truth.time_s + 1e-9 < self._next_sample_s and not force_frame:
             return
-        self._next_sample_s += 1.0 / VIDEO_FPS
+        self._next_sample_s += 1.0 / PATH_SAMPLE_HZ
         r, b, pose = truth.robots[0], truth.ball, debug.pose
         self.path.append((truth.time_s, r.x_m, r.y_m, pose.x_m, pose.y_m, pose.valid, b.x_m, b.y_m, debug.state))
-        if self._writer is not None:
-            self._writer.append_data(self._video_frame(sim, debug, truth))
 
-    def _video_frame(self, sim, debug, truth) -> np.ndarray:
-        frame = sim.render_overview(*VIDEO_SIZE)
-        image = debug.last_image
-        if image is not None:
-            inset = draw_detections(image, debug.percepts)
-            inset = cv2.resize(inset, (inset.shape[1] * 3 // 2, inset.shape[0] * 3 // 2), interpolation=cv2.INTER_NEAREST)
-            h, w = inset.shape[:2]
-            frame[8:8 + h, -8 - w:-8] = inset
-            cv2.rectangle(frame, (VIDEO_SIZE[0] - 9 - w, 7), (VIDEO_SIZE[0] - 8, 8 + h), (255, 255, 255), 1)
-        text = f"t={truth.time_s:6.1f}s  state {debug.state}  {debug.motion}"
-        cv2.rectangle(frame, (4, 6), (12 + int(len(text) * 10.5 * 0.6), 32), (20, 20, 20), -1)
-        cv2.putText(frame, text, (10, 24), cv2.FONT_HERSHEY_SIMPLEX, 0.6, (255, 255, 255), 1, cv2.LINE_AA)
-        return frame
+    def _panel(self, debug, truth) -> Panel:
+        r, pose = truth.robots[0], debug.pose
+        lines = [f"motion  {debug.motion}"]
+        if pose.valid:
+            lines.append(f"believes ({pose.x_m:+.2f}, {pose.y_m:+.2f}) m, off by {math.hypot(pose.x_m - r.x_m, pose.y_m - r.y_m):.2f} m")
+        else:
+            lines.append("believes: not located yet")
+        ball = debug.ball
+        lines.append(f"ball at ({ball.x_m:+.2f}, {ball.y_m:+.2f}) m" if ball.valid else "ball: not seen")
+        images = ()
+        if debug.last_image is not None:
+            camera = debug.percepts.camera if debug.percepts is not None else "camera"
+            images, labels = (draw_detections(debug.last_image, debug.percepts),), (f"robot's {camera}",)
+        else:
+            labels = ()
+        return Panel((f"t = {truth.time_s:6.1f} s", f"state {debug.state}"), images, labels, tuple(lines))
 
     def close(self, summary: dict) -> None:
         if self._writer is not None:
             self._writer.close()
             self._writer = None
+        if self._viewer is not None:
+            self._viewer.close()
+            self._viewer = None
+        if self._replay is not None:
+            self.replay_summary = self._replay.close()
+            summary["replay"] = self.replay_summary
+            self._replay = None
         if self.out_dir is None:
             return
         if self._trace:
