@@ -22,7 +22,7 @@ from robotstadium.representations import ActuatorCommand, SensorFrame
 PlayerFactory = Callable[[object], object]
 
 
-def _worker(conn, factory: PlayerFactory, descriptions: list) -> None:
+def _worker(conn, factory: PlayerFactory, descriptions: list, probe=None) -> None:
     try:
         players = [factory(d) for d in descriptions]
         conn.send(("ready", None))
@@ -30,7 +30,8 @@ def _worker(conn, factory: PlayerFactory, descriptions: list) -> None:
             message = conn.recv()
             if message is None:
                 return
-            conn.send(("ok", [p.step(f) for p, f in zip(players, message)]))
+            commands = [p.step(f) for p, f in zip(players, message)]
+            conn.send(("ok", (commands, None if probe is None else [probe(p) for p in players])))
     except (EOFError, KeyboardInterrupt):
         return
     except Exception:  # the main process re-raises it with the worker's traceback
@@ -40,8 +41,13 @@ def _worker(conn, factory: PlayerFactory, descriptions: list) -> None:
 class BrainPool:
     """Steps a list of players; `worker_processes` of them share the work with this process."""
 
-    def __init__(self, factory: PlayerFactory, descriptions: Sequence, worker_processes: int = 0) -> None:
+    def __init__(self, factory: PlayerFactory, descriptions: Sequence, worker_processes: int = 0,
+                 probe: Callable[[object], object] | None = None) -> None:
+        """`probe(player)`, when given, reads each player after its step (for replays, never fed
+        back); its results are in `minds`, in player order. Each worker gets its own copy."""
         n = len(descriptions)
+        self._probe = probe
+        self.minds: list = [None] * n
         worker_processes = max(0, min(worker_processes, n - 1))
         # this process keeps the first share: it also runs the physics, so it takes the smaller one
         shares = [n // (worker_processes + 1)] * (worker_processes + 1)
@@ -55,7 +61,8 @@ class BrainPool:
         start = shares[0]
         for share in shares[1:]:
             parent, child = ctx.Pipe()
-            proc = ctx.Process(target=_worker, args=(child, factory, list(descriptions[start: start + share])), daemon=True)
+            proc = ctx.Process(target=_worker, args=(child, factory, list(descriptions[start: start + share]), probe),
+                               daemon=True)
             proc.start()
             child.close()
             self._workers.append((proc, parent, share))
@@ -79,8 +86,14 @@ class BrainPool:
             conn.send(list(frames[start: start + share]))
             start += share
         commands = [p.step(f) for p, f in zip(self.local, frames[: self._local_count])]
+        minds = None if self._probe is None else [self._probe(p) for p in self.local]
         for _, conn, _ in self._workers:
-            commands.extend(self._receive(conn))
+            theirs, their_minds = self._receive(conn)
+            commands.extend(theirs)
+            if minds is not None:
+                minds.extend(their_minds)
+        if minds is not None:
+            self.minds = minds
         return commands
 
     def close(self) -> None:

@@ -160,6 +160,10 @@ def match(
     camera_fps: float = typer.Option(15.0, "--camera-fps", help="frames per second per robot (1..30)"),
     brain_processes: Optional[int] = typer.Option(
         None, "--brain-processes", help="worker processes for the robots' software (default: one per spare core)"),
+    video_size: str = typer.Option("1280x720", "--video-size", help="WIDTHxHEIGHT of the video in pixels"),
+    video_fps: float = typer.Option(25.0, "--video-fps", help="frames per second of the video"),
+    record: bool = typer.Option(True, "--record/--no-record", help="write replay.rrd (open it with `robotstadium replay`)"),
+    viewer: bool = typer.Option(False, "--viewer", help="MuJoCo's interactive viewer beside the simulation (needs a screen)"),
     json_out: bool = typer.Option(False, "--json"),
 ) -> None:
     """Two teams of three (cyan against magenta), refereed by the simulated GameController."""
@@ -177,10 +181,14 @@ def match(
     from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
 
     from robotstadium.experiments.match import MatchConfig, run_match
+    from robotstadium.experiments.match_watch import WatchConfig
 
+    video_config = _video_config(video_size, video_fps)
+    _check_viewer(viewer)
     out_dir = out or Path("runs") / ("match-" + time.strftime("%Y%m%d-%H%M%S"))
     cfg = MatchConfig(half_s=half_s, seed=seed, video=not no_video, out_dir=out_dir,
-                      players_per_team=players_per_team, camera_fps=camera_fps, brain_processes=brain_processes)
+                      players_per_team=players_per_team, camera_fps=camera_fps, brain_processes=brain_processes,
+                      watch=WatchConfig(video_config=video_config, record=record, viewer=viewer))
     total = 2 * half_s + 70.0  # two halves, and INITIAL, READY, SET before each
     try:
         with Progress(TextColumn("[bold]match"), BarColumn(), TextColumn("{task.fields[score]}  {task.completed:.0f} s sim"),

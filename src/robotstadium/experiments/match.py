@@ -15,7 +15,6 @@ from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Callable
 
-import cv2
 
 from robotstadium import team_setup
 from robotstadium.experiments.referee import Referee, RefereeConfig
@@ -23,10 +22,9 @@ from robotstadium.gamecontroller.constants import RETURN_HEADER
 from robotstadium.gamecontroller.sender import MatchSetup
 from robotstadium.gamecontroller.team_message import TEAM_MESSAGE_HEADER
 from robotstadium.experiments.brains import BrainPool
+from robotstadium.experiments.match_watch import MatchWatch, WatchConfig
+from robotstadium.replay.minds import MindProbe
 from robotstadium.stadium.simulation import Placement, Simulation, StadiumConfig
-
-VIDEO_FPS = 5.0
-
 
 @dataclass(frozen=True)
 class MatchConfig:
@@ -41,6 +39,8 @@ class MatchConfig:
     referee: RefereeConfig | None = None
     #: worker processes that run some of the robots' software (0: all in this one)
     brain_processes: int = 0
+    #: video size and rate, replay.rrd, live viewer (the video itself is `video` above)
+    watch: WatchConfig = WatchConfig()
 
 
 def start_placements(players_per_team: int) -> list[Placement]:
@@ -131,24 +131,21 @@ def run_match(cfg: MatchConfig, on_tick: Callable[[float, list[int]], None] | No
                                      players_per_team=cfg.players_per_team,
                                      start_pose=(placements[r].x_m, placements[r].y_m, placements[r].theta_rad))
                     for r in range(n)]
-    brains = BrainPool(make_team_player, descriptions, cfg.brain_processes)
     out = Path(cfg.out_dir) if cfg.out_dir else None
-    events_file = writer = None
+    events_file = None
     if out:
         out.mkdir(parents=True, exist_ok=True)
         events_file = open(out / "events.jsonl", "w", buffering=1)
-        if cfg.video:
-            import imageio.v2 as imageio
-
-            writer = imageio.get_writer(out / "video.mp4", fps=VIDEO_FPS, codec="libx264", quality=6,
-                                        macro_block_size=16, ffmpeg_log_level="error")
+    watch = MatchWatch(out, sim, replace(cfg.watch, video=cfg.video),
+                       [f"{('c', 'm')[r // cfg.players_per_team]}{r % cfg.players_per_team + 1}" for r in range(n)])
+    brains = BrainPool(make_team_player, descriptions, cfg.brain_processes,
+                       probe=MindProbe() if watch.wants_minds else None)
     counters = {"team_messages": 0, "team_bytes": 0, "returns": 0, "dropped": 0}
     #: wall time by part of the tick: the robots' software, the stadium (physics and cameras),
     #: the referee with the logs and the video
     spent = {"players": 0.0, "stadium": 0.0, "referee_and_logs": 0.0}
     falls = FallCounter(n)
     written_events = 0
-    next_frame_s = 0.0
     completed = False
     try:
         while not referee.finished:
@@ -166,9 +163,7 @@ def run_match(cfg: MatchConfig, on_tick: Callable[[float, list[int]], None] | No
                     if e.kind in ("goal", "finished"):
                         _write_score(out, referee, sim, wall0)
             written_events = len(referee.events)
-            if writer is not None and sim.time_s + 1e-9 >= next_frame_s:
-                next_frame_s += 1.0 / VIDEO_FPS
-                writer.append_data(_frame(sim, referee))
+            watch.tick(sim, referee, frames, brains.minds)
             spent["players"] += t1 - t0
             spent["stadium"] += t2 - t1
             spent["referee_and_logs"] += time.perf_counter() - t2
@@ -177,8 +172,7 @@ def run_match(cfg: MatchConfig, on_tick: Callable[[float, list[int]], None] | No
         completed = True
     finally:
         brains.close()
-        if writer is not None:
-            writer.close()
+        watch.close()
         if events_file:
             events_file.close()
         summary = _summary(referee, sim, wall0, n, completed, counters)
@@ -186,6 +180,8 @@ def run_match(cfg: MatchConfig, on_tick: Callable[[float, list[int]], None] | No
         summary["falls"] = falls.falls
         summary["brain_processes"] = brains.worker_processes
         summary["wall_time_by_part_s"] = {k: round(v, 1) for k, v in spent.items()}
+        if watch.replay_summary is not None:
+            summary["replay"] = watch.replay_summary
         # the machine is shared: CPU time says what the match costs, wall time what it took
         summary["cpu_time_s"] = round(time.process_time() - cpu0, 2)
         summary["rtf_cpu"] = round(sim.time_s / summary["cpu_time_s"], 3) if summary["cpu_time_s"] > 0 else None
@@ -193,16 +189,6 @@ def run_match(cfg: MatchConfig, on_tick: Callable[[float, list[int]], None] | No
             (out / "summary.json").write_text(json.dumps(summary, indent=2) + "\n")
             _write_score(out, referee, sim, wall0)
     return summary
-
-
-def _frame(sim, referee: Referee) -> "object":
-    img = sim.render_overview(640, 480)
-    state = ["INITIAL", "READY", "SET", "PLAYING", "FINISHED"][referee.state]
-    half = "1st" if referee.first_half else "2nd"
-    text = f"{half} half {state}  cyan {referee.score[0]} : {referee.score[1]} magenta  t={sim.time_s:6.1f}s"
-    cv2.rectangle(img, (4, 6), (12 + int(len(text) * 10.5 * 0.55), 32), (20, 20, 20), -1)
-    cv2.putText(img, text, (10, 24), cv2.FONT_HERSHEY_SIMPLEX, 0.55, (255, 255, 255), 1, cv2.LINE_AA)
-    return img
 
 
 def _write_score(out: Path, referee: Referee, sim, wall0: float) -> None:
