@@ -17,6 +17,7 @@ Everything is buffered and sent as columns every `flush_every_s` of simulated ti
 from __future__ import annotations
 
 import math
+import uuid
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Sequence
@@ -61,7 +62,7 @@ class ReplayRecorder:
                  blueprint=None) -> None:
         self.path = Path(path)
         self.config = config
-        self.stream = rr.RecordingStream(APPLICATION_ID, recording_id=str(self.path.resolve()))
+        self.stream = rr.RecordingStream(APPLICATION_ID, recording_id=str(uuid.uuid4()))
         self.stream.save(self.path, default_blueprint=blueprint)
         self.stream.set_time(TIMELINE, duration=0.0)
         log_static_scene(self.stream, sim.model)
