@@ -3,7 +3,7 @@ VENV := .venv
 PY := $(VENV)/bin/python
 STAMP := $(VENV)/.installed
 
-.PHONY: run test setup system-libs clean
+.PHONY: run test setup system-libs browser clean
 
 run: setup
 	$(VENV)/bin/robotstadium run
@@ -11,7 +11,7 @@ run: setup
 test: setup
 	$(PY) -m pytest -n 2 -q
 
-setup: system-libs $(STAMP)
+setup: system-libs browser $(STAMP)
 
 # Headless OpenGL for MuJoCo's renderer: EGL first, OSMesa as the fallback.
 # Installed only when run as root and only when the libraries are missing.
@@ -22,6 +22,17 @@ system-libs:
 	    echo "installing headless OpenGL libraries (EGL, OSMesa)"; \
 	    apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq \
 	      libegl1 libegl-mesa0 libgl1 libgl1-mesa-dri libosmesa6 >/dev/null; \
+	  fi; \
+	fi
+
+# Debian's Chromium and its driver, for the test that opens a replay in the web viewer.
+# Installed only when run as root and only when missing.
+browser:
+	@if [ "$$(id -u)" = 0 ] && command -v apt-get >/dev/null 2>&1; then \
+	  if ! command -v chromium >/dev/null 2>&1 || ! command -v chromedriver >/dev/null 2>&1; then \
+	    echo "installing Chromium and ChromeDriver (Debian packages chromium chromium-driver)"; \
+	    apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq \
+	      chromium chromium-driver >/dev/null; \
 	  fi; \
 	fi
 

@@ -88,7 +88,8 @@ class ReplayRecorder:
         self._closed = False
         self.first_time_s = float(sim.time_s)  # the start, before the first tick
         self._scene_frame(sim, [None] * n, self.first_time_s)
-        self._next_scene_s = self.first_time_s + 1.0 / config.scene_hz
+        # then on the grid of 1/scene_hz (as the video's frames), the first tick at or after each
+        self._next_scene_s = (math.floor(self.first_time_s * config.scene_hz + 1e-6) + 1) / config.scene_hz
 
     def _buffer(self, path: str, archetype: type, fields: tuple[str, ...] = (), **constant) -> ColumnBuffer:
         if path not in self._buffers:
