@@ -23,9 +23,13 @@ from robotstadium.cli import fail as _fail
 
 
 def rerun_program() -> list[str]:
-    beside = Path(sys.executable).with_name("rerun")
-    if beside.exists():
-        return [str(beside)]
+    """Rerun's own binary, started directly: its Python wrapper would leave it running when the
+    wrapper is stopped."""
+    import rerun_cli
+
+    binary = Path(rerun_cli.__file__).with_name("rerun")
+    if binary.exists():
+        return [str(binary)]
     found = shutil.which("rerun")
     return [found] if found else [sys.executable, "-m", "rerun_cli"]
 
