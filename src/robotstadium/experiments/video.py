@@ -32,6 +32,9 @@ class VideoConfig:
     #: grows with the pixel count (960x720 took 30-33 ms a frame, 640x480 14-20 ms)
     render_scale: float = 2.0 / 3.0
     panel_share: float = 0.25  # of the width
+    #: x264's fastest preset: 7 ms of CPU a 1280x720 frame against 10 ms for veryfast, for a file
+    #: about three times larger (2-3 MB a minute)
+    encoder_preset: str = "ultrafast"
 
 
 def parse_video_size(text: str) -> tuple[int, int]:
@@ -124,7 +127,7 @@ class VideoWriter:
             camera.distance *= max(1.0, (4 / 3) / (field_w / h))  # a narrower field area: step back
             writer = imageio.get_writer(self.path, fps=self.config.fps, codec="libx264", quality=6,
                                         macro_block_size=16, ffmpeg_log_level="error",
-                                        output_params=["-preset", "veryfast"])
+                                        output_params=["-preset", self.config.encoder_preset])
             while True:
                 item = self._queue.get()
                 if item is None:
