@@ -25,14 +25,16 @@ system-libs:
 	  fi; \
 	fi
 
-# Debian's Chromium and its driver, for the test that opens a replay in the web viewer.
+# Debian's Chromium and its driver, for the test that opens a replay in the web viewer, and
+# Xvfb, a virtual screen for the test of MuJoCo's live viewer.
 # Installed only when run as root and only when missing.
 browser:
 	@if [ "$$(id -u)" = 0 ] && command -v apt-get >/dev/null 2>&1; then \
-	  if ! command -v chromium >/dev/null 2>&1 || ! command -v chromedriver >/dev/null 2>&1; then \
-	    echo "installing Chromium and ChromeDriver (Debian packages chromium chromium-driver)"; \
+	  if ! command -v chromium >/dev/null 2>&1 || ! command -v chromedriver >/dev/null 2>&1 \
+	     || ! command -v Xvfb >/dev/null 2>&1; then \
+	    echo "installing Chromium, ChromeDriver and Xvfb (Debian packages chromium chromium-driver xvfb)"; \
 	    apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq \
-	      chromium chromium-driver >/dev/null; \
+	      chromium chromium-driver xvfb >/dev/null; \
 	  fi; \
 	fi
 

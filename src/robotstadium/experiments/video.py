@@ -67,15 +67,6 @@ class Panel:
     lines: tuple[str, ...] = ()
 
 
-def overview_camera():
-    import mujoco
-
-    camera = mujoco.MjvCamera()
-    camera.lookat[:] = (0, 0, 0)
-    camera.distance, camera.azimuth, camera.elevation = 7.8, 90.0, -55.0
-    return camera
-
-
 class VideoWriter:
     def __init__(self, path: Path, model, config: VideoConfig = VideoConfig()) -> None:
         validate_video(config)
@@ -113,6 +104,7 @@ class VideoWriter:
 
         from robotstadium.stadium.camera_render import sized_renderer
         from robotstadium.stadium.rendering import choose_backend
+        from robotstadium.stadium.simulation import overview_camera
 
         writer = None
         try:

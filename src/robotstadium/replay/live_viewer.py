@@ -46,7 +46,14 @@ class LiveViewer:
     def __init__(self, model, data) -> None:
         import mujoco.viewer
 
+        from robotstadium.stadium.simulation import overview_camera
+
         self._handle = mujoco.viewer.launch_passive(model, data, show_left_ui=False, show_right_ui=False)
+        view = overview_camera()  # the videos' view of the whole field, to start from
+        with self._handle.lock():
+            cam = self._handle.cam
+            cam.lookat[:] = view.lookat
+            cam.distance, cam.azimuth, cam.elevation = view.distance, view.azimuth, view.elevation
         self._next_wall_s = 0.0
 
     def sync(self) -> None:

@@ -62,6 +62,14 @@ class Placement:
     lying: str | None = None  # None, "front" (face down) or "back" (face up)
 
 
+def overview_camera() -> mujoco.MjvCamera:
+    """A spectator's view of the whole field from above its -y touch line (videos, viewer)."""
+    camera = mujoco.MjvCamera()
+    camera.lookat[:] = (0, 0, 0)
+    camera.distance, camera.azimuth, camera.elevation = 7.8, 90.0, -55.0
+    return camera
+
+
 class Simulation:
     def __init__(self, config: StadiumConfig | None = None, robot_count: int | None = None):
         if config is None:
@@ -315,9 +323,7 @@ class Simulation:
         if key not in self._overview:
             self._overview[key] = sized_renderer(self.model, height_px, width_px)
         if camera is None:
-            camera = mujoco.MjvCamera()
-            camera.lookat[:] = (0, 0, 0)
-            camera.distance, camera.azimuth, camera.elevation = 7.8, 90.0, -55.0
+            camera = overview_camera()
         rend = self._overview[key]
         rend.update_scene(self.data, camera=camera)
         return rend.render().copy()
