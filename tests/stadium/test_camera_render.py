@@ -46,5 +46,6 @@ def test_robot_camera_sees_walls_not_nets_and_model_colours_are_restored(six_rob
 
 
 def test_unknown_camera_is_named(six_robot_sim):
+    six_robot_sim.render_camera(0, "CameraTop")  # the renderer is made by the first image, whichever test ran first
     with pytest.raises(ValueError, match="nope"):
         six_robot_sim._renderer.render(six_robot_sim.data, "nope")
