@@ -106,7 +106,7 @@ class EpisodeRecorder:
                 self._trace.write(json.dumps({"transition": rec.to_json()} if hasattr(rec, "to_json") else {"transition": str(rec)}) + "\n")
         self._seen_transitions = len(log)
         if self._replay is not None:
-            self._replay.tick(sim, frames or [], [self._probe(player)], force_frame=force_frame)
+            self._replay.tick(sim, frames or [], [self._probe(player)], force_frame=force_frame, truth=truth)
         if self._viewer is not None:
             self._viewer.sync()
         if self._writer is not None and (self._writer.due(truth.time_s) or force_frame):

@@ -40,7 +40,9 @@ _ELLIPSE = ("centers", "half_sizes")
 class ReplayConfig:
     scene_hz: float = 25.0  # body poses and beliefs per simulated second
     jpeg_quality: int = 70  # a 160x120 camera image is about 2.6 kB
-    flush_every_s: float = 2.0
+    #: a send costs about 0.7 ms whatever its rows (measured): rarely, but not so rarely that a
+    #: killed run loses much
+    flush_every_s: float = 5.0
 
 
 @dataclass(frozen=True)
@@ -98,7 +100,9 @@ class ReplayRecorder:
 
     # --- per tick -------------------------------------------------------------------------------
     def tick(self, sim, frames: Sequence, minds: Sequence[MindSnapshot | None], game: GameView | None = None,
-             force_frame: bool = False) -> None:
+             force_frame: bool = False, truth=None) -> None:
+        """`truth`: this tick's `sim.truth()` when the caller has it already (it is read again
+        otherwise, at each scene frame)."""
         t = float(sim.time_s)
         self.last_time_s = t
         for r, frame in enumerate(frames):
@@ -111,13 +115,15 @@ class ReplayRecorder:
             self._game(game, t)
         if force_frame or t + 1e-9 >= self._next_scene_s:
             self._next_scene_s = max(self._next_scene_s + 1.0 / self.config.scene_hz, t)
-            self._scene_frame(sim, minds, t)
+            self._scene_frame(sim, minds, t, truth)
         if t >= self._next_flush_s:
             self._next_flush_s = t + self.config.flush_every_s
             self.flush()
 
     def _image(self, robot: int, camera: str, time_s: float, pixels_rgb: np.ndarray) -> None:
-        ok, jpeg = cv2.imencode(".jpg", pixels_rgb[:, :, ::-1], [cv2.IMWRITE_JPEG_QUALITY, self.config.jpeg_quality])
+        # cvtColor, not a reversed view: imencode copies a view with negative strides slowly (3x)
+        bgr = cv2.cvtColor(pixels_rgb, cv2.COLOR_RGB2BGR)
+        ok, jpeg = cv2.imencode(".jpg", bgr, [cv2.IMWRITE_JPEG_QUALITY, self.config.jpeg_quality])
         self._image_height_px[(robot, camera)] = pixels_rgb.shape[0]
         if ok:
             self._buffer(f"cameras/r{robot}/{camera}", rr.EncodedImage, media_type="image/jpeg").add(
@@ -184,9 +190,9 @@ class ReplayRecorder:
             self._last[path] = repr(value)
             self._buffer(path, rr.Scalars).add(t, scalars=[value])
 
-    def _scene_frame(self, sim, minds: Sequence[MindSnapshot | None], t: float) -> None:
+    def _scene_frame(self, sim, minds: Sequence[MindSnapshot | None], t: float, truth=None) -> None:
         self.poses.sample(sim.data, t)
-        truth = sim.truth()
+        truth = truth if truth is not None else sim.truth()
         b = truth.ball
         for r, mind in enumerate(minds):
             true = truth.robots[r]
