@@ -75,7 +75,12 @@ def replay(
         _fail(str(exc))
     if not web and has_display():
         typer.echo(f"opening {file} ({info['chunks']} chunks) in Rerun's viewer")
-        raise typer.Exit(subprocess.call(rerun_program() + [str(file)]))
+        code = subprocess.call(rerun_program() + [str(file)])
+        if code != 0:
+            # e.g. a software OpenGL without the render targets Rerun's viewer needs (seen on Xvfb)
+            typer.echo(f"error: Rerun's viewer could not run here (exit code {code}, its reason above); "
+                       f"`robotstadium replay {file} --web` serves it to a browser instead", err=True)
+        raise typer.Exit(code)
     if not web:
         typer.echo("no screen here (DISPLAY is not set): serving the web viewer instead", err=True)
     web_port, grpc_port = port or free_port(), free_port()
