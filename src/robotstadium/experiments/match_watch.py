@@ -83,7 +83,7 @@ class MatchWatch:
 
             colours = [TEAM_NAMES[0] if k < sim.robot_count // 2 else TEAM_NAMES[1] for k in range(sim.robot_count)]
             self._replay = ReplayRecorder(Path(out) / "replay.rrd", sim, self.labels, team_names=TEAM_NAMES,
-                                          robot_colours=colours, blueprint=replay_blueprint(sim.robot_count))
+                                          robot_colours=colours, blueprint=replay_blueprint(sim.robot_count, labels=tuple(self.labels)))
 
     @property
     def wants_minds(self) -> bool:

@@ -6,7 +6,10 @@ from __future__ import annotations
 import rerun.blueprint as rrb
 
 
-def replay_blueprint(robots: int, cameras: tuple[str, ...] = ("CameraTop", "CameraBottom")) -> rrb.Blueprint:
+def replay_blueprint(robots: int, cameras: tuple[str, ...] = ("CameraTop", "CameraBottom"),
+                     labels: tuple[str, ...] | None = None) -> rrb.Blueprint:
+    """`labels`: how the robots are called in views' titles (entities stay r0, r1, ...)."""
+    labels = labels or tuple(f"r{r}" for r in range(robots))
     stadium = rrb.Spatial3DView(
         origin="world", name="stadium",
         eye_controls=rrb.EyeControls3D(position=(0.0, -5.2, 4.6), look_target=(0.0, 0.0, 0.0), eye_up=(0, 0, 1)),
@@ -14,7 +17,7 @@ def replay_blueprint(robots: int, cameras: tuple[str, ...] = ("CameraTop", "Came
         background=[200, 205, 215])
     camera_views = []
     for r in range(robots):
-        views = [rrb.Spatial2DView(origin=f"cameras/r{r}/{camera}", name=f"r{r} {camera}") for camera in cameras]
+        views = [rrb.Spatial2DView(origin=f"cameras/r{r}/{camera}", name=f"{labels[r]} {camera}") for camera in cameras]
         # one robot: its cameras one above the other; a team: one tab per camera and robot
         camera_views.extend(views if robots == 1 else [rrb.Tabs(*views)])
     minds = rrb.StateTimelineView(origin="/", contents=["+ robots/**", "+ game/**"], name="minds")
