@@ -24,6 +24,7 @@ def _register() -> None:
         "robotstadium.tools.perception_commands",
         "robotstadium.experiments.commands",
         "robotstadium.config.commands",
+        "robotstadium.replay.commands",
     ):
         try:
             mod = __import__(module, fromlist=["register"])

@@ -36,6 +36,28 @@ def check_player_spec(spec: str, option: str, context) -> None:
         _fail(f"perception.table_path: {exc}")
 
 
+def _video_config(size: str, fps: float):
+    from robotstadium.experiments.video import VideoConfig, parse_video_size, validate_video
+
+    try:
+        cfg = VideoConfig(size_px=parse_video_size(size), fps=fps)
+        validate_video(cfg)
+    except ValueError as exc:
+        _fail(str(exc))
+    return cfg
+
+
+def _check_viewer(wanted: bool) -> None:
+    if not wanted:
+        return
+    from robotstadium.replay.live_viewer import ViewerUnavailable, check_display
+
+    try:
+        check_display()
+    except ViewerUnavailable as exc:
+        _fail(str(exc))
+
+
 def run(
     seed: Optional[int] = typer.Option(None, "--seed", help="draws robot and ball positions when not given "
                                        "(key experiment.seed, default 0)"),
@@ -53,12 +75,16 @@ def run(
     sets: Sets = SET_OPTION,
     out: Optional[Path] = typer.Option(None, "--out", help="folder for video, trace, plot, summary"),
     no_video: bool = typer.Option(False, "--no-video", help="skip the video"),
+    video_size: str = typer.Option("1280x720", "--video-size", help="WIDTHxHEIGHT of the video in pixels"),
+    video_fps: float = typer.Option(25.0, "--video-fps", help="frames per second of the video"),
+    record: bool = typer.Option(True, "--record/--no-record", help="write replay.rrd (open it with `robotstadium replay`)"),
+    viewer: bool = typer.Option(False, "--viewer", help="MuJoCo's interactive viewer beside the simulation (needs a screen)"),
     json_out: bool = typer.Option(False, "--json", help="print the summary as JSON on the last line"),
 ) -> None:
     """Play the paper's experiment: one robot scores from any start, until a goal or the time limit."""
     from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
 
-    from robotstadium.config import record
+    from robotstadium.config import record as config_record
     from robotstadium.experiments.episode import episode_context, run_episode, validate
 
     robot_pose = None
@@ -67,13 +93,16 @@ def run(
         robot_pose = (x, y, math.radians(deg))
     ball_xy = _floats(ball, 2, "--ball") if ball is not None else None
     out_dir = out or Path("runs") / time.strftime("%Y%m%d-%H%M%S")
+    video_config = _video_config(video_size, video_fps)
     configuration = effective(config_file, sets, {
         "experiment.seed": seed, "experiment.start_fallen": start_fallen, "experiment.time_limit_s": time_limit,
         "experiment.move_ball_every_s": move_ball_every, "experiment.push_every_s": push_every,
         "experiment.attack": attack, "experiment.player": player})
     cfg = configuration.episode(robot_pose=robot_pose, ball_xy_m=ball_xy, video=not no_video, out_dir=out_dir,
-                                configuration=record(configuration))
+                                configuration=config_record(configuration), video_config=video_config,
+                                record=record, viewer=viewer)
     validate(cfg)
+    _check_viewer(viewer)
     check_player_spec(cfg.player, "--player", episode_context(cfg))
     write_config(out_dir, configuration)
     time_limit = cfg.time_limit_s
@@ -181,6 +210,10 @@ def match(
     team_b: Optional[str] = typer.Option(None, "--team-b", help="NAME or MODULE:FACTORY: the magenta team's software"),
     config_file: ConfigFile = CONFIG_OPTION,
     sets: Sets = SET_OPTION,
+    video_size: str = typer.Option("1280x720", "--video-size", help="WIDTHxHEIGHT of the video in pixels"),
+    video_fps: float = typer.Option(25.0, "--video-fps", help="frames per second of the video"),
+    record: bool = typer.Option(True, "--record/--no-record", help="write replay.rrd (open it with `robotstadium replay`)"),
+    viewer: bool = typer.Option(False, "--viewer", help="MuJoCo's interactive viewer beside the simulation (needs a screen)"),
     json_out: bool = typer.Option(False, "--json"),
 ) -> None:
     """Two teams of three (cyan against magenta), refereed by the simulated GameController."""
@@ -195,8 +228,9 @@ def match(
     from rich.console import Console
     from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
 
-    from robotstadium.config import record
+    from robotstadium.config import record as config_record
     from robotstadium.experiments.match import MatchConfig, run_match
+    from robotstadium.experiments.match_watch import WatchConfig
     from robotstadium.field import DEFAULT_FIELD
     from robotstadium.player_interface import PlayerContext
 
@@ -214,12 +248,15 @@ def match(
     for option, spec in (("--team-a", m.team_a), ("--team-b", m.team_b)):
         check_player_spec(spec, option, PlayerContext(team_number=1, players_per_team=players_per_team,
                                                       settings=configuration.player_settings))
+    video_config = _video_config(video_size, video_fps)
+    _check_viewer(viewer)
     out_dir = out or Path("runs") / ("match-" + time.strftime("%Y%m%d-%H%M%S"))
     write_config(out_dir, configuration)
     cfg = MatchConfig(half_s=half_s, seed=m.seed, video=not no_video, out_dir=out_dir,
                       players_per_team=players_per_team, camera_fps=m.camera_fps, brain_processes=brain_processes,
                       teams=(m.team_a, m.team_b), referee=configuration.referee(),
-                      player_settings=configuration.player_settings)
+                      player_settings=configuration.player_settings,
+                      watch=WatchConfig(video_config=video_config, record=record, viewer=viewer))
     total = 2 * half_s + 70.0  # two halves, and INITIAL, READY, SET before each
     try:
         with Progress(TextColumn("[bold]match"), BarColumn(), TextColumn("{task.fields[score]}  {task.completed:.0f} s sim"),
@@ -234,7 +271,7 @@ def match(
     except KeyboardInterrupt:
         typer.echo(f"interrupted: events and score so far are in {out_dir}", err=True)
         raise typer.Exit(EXIT_INTERRUPTED)
-    summary.update(record(configuration))
+    summary.update(config_record(configuration))
     (out_dir / "summary.json").write_text(json.dumps(summary, indent=2) + "\n")
     for robot, failure in summary.get("player_errors", {}).items():
         typer.echo(f"robot {robot}'s player failed at {failure['time_s']} s: {failure['error']}", err=True)

@@ -42,7 +42,8 @@ def run_episode(cfg: EpisodeConfig, player_factory: Callable | None = None,
     sim = Simulation(StadiumConfig(world=WorldConfig(field=cfg.field)))
     frames = sim.reset(cfg.seed, [Placement(*robot, lying=cfg.start_fallen)], ball_xy_m=ball)
     player = player_factory() if player_factory is not None else build_player(cfg.player, episode_context(cfg))
-    recorder = EpisodeRecorder(cfg.out_dir, video=cfg.video, field=cfg.field)
+    recorder = EpisodeRecorder(cfg.out_dir, video=cfg.video, field=cfg.field, record=cfg.record, viewer=cfg.viewer,
+                               video_config=cfg.video_config)
     rules = EpisodeRules(cfg, recorder)
     loc_errors: list[float] = []
     dt = sim.config.control_timestep_s
@@ -59,13 +60,13 @@ def run_episode(cfg: EpisodeConfig, player_factory: Callable | None = None,
             truth = sim.truth()
             t = sim.time_s
             if rules.after_step(sim, truth):
-                recorder.tick(sim, player, truth, force_frame=True)
+                recorder.tick(sim, player, truth, force_frame=True, frames=frames)
                 break
             r = truth.robots[0]
             pose = debug.pose if (debug := getattr(player, "debug", None)) is not None else None
             if pose is not None and pose.valid and int(round(t / dt)) % 10 == 0:
                 loc_errors.append(math.hypot(pose.x_m - r.x_m, pose.y_m - r.y_m))
-            recorder.tick(sim, player, truth)
+            recorder.tick(sim, player, truth, frames=frames)
             if on_tick is not None:
                 on_tick(t)
     finally:

@@ -14,6 +14,7 @@ from pathlib import Path
 import numpy as np
 
 from robotstadium.errors import BadInput
+from robotstadium.experiments.video import VideoConfig, validate_video
 from robotstadium.field import DEFAULT_FIELD, FieldConfig, GoalColour
 
 
@@ -32,6 +33,9 @@ class EpisodeConfig:
     push_force_n: tuple[float, float] = (10.0, 30.0)
     attack: GoalColour = "yellow"
     video: bool = True
+    video_config: VideoConfig = dc_field(default_factory=VideoConfig)
+    record: bool = False  # replay.rrd (the run command turns it on)
+    viewer: bool = False  # MuJoCo's interactive viewer beside the simulation
     out_dir: Path | None = None
     field: FieldConfig = dc_field(default_factory=lambda: DEFAULT_FIELD)
     #: drawn starts keep this far inside the field's lines: the robot, and the ball
@@ -53,6 +57,8 @@ class EpisodeConfig:
 def validate(cfg: EpisodeConfig) -> None:
     """Bad input raises BadInput naming the value."""
     f = cfg.field
+    if cfg.video:
+        validate_video(cfg.video_config)
     if cfg.attack not in ("yellow", "blue"):
         raise BadInput(f"--attack must be yellow or blue, got {cfg.attack!r}")
     if not (math.isfinite(cfg.time_limit_s) and 0 < cfg.time_limit_s <= 3600):
