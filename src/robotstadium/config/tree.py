@@ -55,7 +55,8 @@ def _derived(name: str, source: Any, exclude: set[str], extra: list[tuple] = (),
 #: it writes (--out, --no-video); `disturb` is eval's: a ball move every 20 s and a push every 30 s
 ExperimentSettings = _derived(
     "ExperimentSettings", EpisodeConfig(),
-    exclude={"robot_pose", "ball_xy_m", "video", "out_dir", "field", "player_settings", "configuration"},
+    exclude={"robot_pose", "ball_xy_m", "video", "video_config", "record", "viewer", "out_dir", "field",
+             "player_settings", "configuration"},
     extra=[("disturb", bool, field(default=False))],
     doc="EpisodeConfig's tunable fields (same names, same defaults) and eval's disturb.")
 

@@ -19,7 +19,7 @@ from urllib.parse import quote
 
 import typer
 
-from robotstadium.cli import fail as _fail
+from robotstadium.errors import fail as _fail
 
 
 def rerun_program() -> list[str]:
