@@ -132,6 +132,7 @@ class NaoSoccerEnv(StadiumEnv):
         reward = 0.0
         self.camera = command.camera
         ticks = self.config.ticks_per_step
+        self.driver.begin_step()
         for k in range(ticks):
             request = self.driver.next_request(command, self.status)
             act, self.status = self.engine.step(self.frame, request)

@@ -10,7 +10,8 @@
 
 Getting up after a fall is not an action: the robot stands up on its own, as the player does,
 and while it is falling, lying or getting up the other skills wait (the engine refuses them).
-A kick, once begun, runs to its end; holding a kick action after it ended starts another one.
+A kick, once begun, runs to its end; a kick action still held in a step after it ended starts
+another one (never within the step it ended in).
 """
 
 from __future__ import annotations
@@ -148,6 +149,12 @@ class SkillDriver:
 
     def __init__(self) -> None:
         self.request = MotionRequest("stand", request_id=0)
+        self._kick_allowed = True
+
+    def begin_step(self) -> None:
+        """A new env step: on its first tick a held kick may start another kick (a kick that ended
+        mid-step is not started again by the same action's remaining ticks)."""
+        self._kick_allowed = True
 
     def _new(self, kind: str, head: HeadRequest, **values) -> MotionRequest:
         self.request = MotionRequest(kind, head=head, request_id=self.request.request_id + 1, **values)
@@ -168,7 +175,8 @@ class SkillDriver:
             foot = command.kick.removeprefix("side_")
             same = current.kind == "kick" and (current.kick_foot, current.kick_style) == (foot, style)
             finished = status.request_id == current.request_id and (status.done or status.refused is not None)
-            if same and not finished:
+            allowed, self._kick_allowed = self._kick_allowed, False
+            if same and (not finished or not allowed):
                 return MotionRequest("kick", kick_foot=foot, kick_style=style, head=head, request_id=current.request_id)
             return self._new("kick", head, kick_foot=foot, kick_style=style)
         if command.stand:
