@@ -1,0 +1,38 @@
+"""`robotstadium env-bench`: the figures as one JSON line, bad input exits with code 2."""
+
+import json
+
+import pytest
+from typer.testing import CliRunner
+
+from robotstadium import cli
+
+
+@pytest.fixture(scope="module")
+def runner():
+    cli._register()
+    return CliRunner()
+
+
+def test_speed_and_one_fsm_episode_as_json(runner):
+    res = runner.invoke(cli.app, ["env-bench", "--sections", "speed,joints,fsm", "--steps", "20", "--episodes", "1",
+                                  "--seed", "3", "--jobs", "1", "--json"])
+    assert res.exit_code == 0, res.output
+    figures = json.loads(res.stdout.strip().splitlines()[-1])
+    assert figures["nao_soccer_steps_per_s"] > 0 and figures["nao_soccer_sim_rtf"] > 0
+    assert figures["joints_steps_per_s"] > 0
+    assert figures["fsm_policy_episodes"] == 1 and figures["fsm_policy_goal_rate"] in (0.0, 1.0)
+    assert "vector_speedup_2" not in figures  # only the sections asked for
+
+
+@pytest.mark.parametrize("args, words", [
+    (["--sections", "fast"], ["--sections", "'fast'"]),
+    (["--steps", "1"], ["--steps", "1"]),
+    (["--episodes", "0"], ["--episodes", "0"]),
+    (["--jobs", "0"], ["--jobs", "0"]),
+])
+def test_bad_options_exit_2_naming_the_value(runner, args, words):
+    res = runner.invoke(cli.app, ["env-bench", *args])
+    assert res.exit_code == 2
+    for word in words:
+        assert word in res.stderr
