@@ -58,7 +58,6 @@ class SkillsMotion:
         self._stand_since_s = 0.0
         self._request_s = 0.0
         self._kick_seen = False
-        self._was_down = False
         self._target: Pose2D | None = None
         self._axes: list[bool] | None = None  # per axis x, y, theta: still walking towards the target
         self._filtered: np.ndarray | None = None
@@ -84,7 +83,6 @@ class SkillsMotion:
             self._lying = state
         self.state = state
         self._kick_seen |= state == "kick"
-        self._was_down |= state in ("falling", "fallen_front", "fallen_back", "getting_up")
         return self.status(time_s)
 
     def _done(self, time_s: float) -> bool:
@@ -124,7 +122,7 @@ class SkillsMotion:
     def _arrived(self) -> bool:
         return self._axes is not None and not any(self._axes)
 
-    def _target_velocities(self, time_s: float) -> tuple[float, float, float]:
+    def _target_velocities(self) -> tuple[float, float, float]:
         """Towards the walk_to / turn target. The odometry sways by centimetres with every step,
         so the remaining offset is low-passed over about a step, and an axis that has arrived or
         overshot stops for good: steered on the raw offset, the side steps swapped direction
@@ -165,7 +163,7 @@ class SkillsMotion:
     def step(self, frame: SensorFrame, request: MotionRequest) -> tuple[ActuatorCommand, MotionStatus]:
         t = frame.time_s
         if request.request_id != self.request.request_id:
-            self._request_s, self._kick_seen, self._was_down, self._target = t, False, False, None
+            self._request_s, self._kick_seen, self._target = t, False, None
             self._axes, self._filtered = None, None
             here = Pose2D(self.odometry.x_m, self.odometry.y_m, self.odometry.theta_rad)
             if request.kind == "walk_to":
@@ -179,7 +177,7 @@ class SkillsMotion:
         if request.kind == "walk":
             vx, vy, vtheta = request.vx_mps, request.vy_mps, request.vtheta_radps
         elif request.kind in ("walk_to", "turn") and not self._arrived():
-            vx, vy, vtheta = self._target_velocities(t)
+            vx, vy, vtheta = self._target_velocities()
         elif request.kind == "kick" and not (self._kick_seen and self.state == "stand"):
             kick = request.kick_foot if request.kick_style == "forward" else f"side_{request.kick_foot}"
         self.action = self._action(vx, vy, vtheta, kick, request.head.camera)
