@@ -112,3 +112,17 @@ def test_bad_keyword_arguments_name_themselves(kwargs, words):
 def test_the_skills_environment_has_no_camera_argument():
     with pytest.raises(TypeError, match="'camera'"):
         gym.make("robotstadium/NaoSoccer-v0", camera="CameraBottom")
+
+
+def test_a_skill_refused_during_a_stumble_is_asked_for_anew():
+    from robotstadium.envs.skills import SkillCommand, SkillDriver
+    from robotstadium.representations import MotionStatus
+
+    driver = SkillDriver()
+    walk = SkillCommand(0.1, 0.0, 0.0, False, 0.0, 0.0, "CameraTop", "none")
+    first = driver.next_request(walk, MotionStatus(motion="stand", done=True))
+    same = driver.next_request(walk, MotionStatus(motion="walk", done=False, request_id=first.request_id))
+    assert same.request_id == first.request_id and same.kind == "walk"
+    refused = MotionStatus(motion="stand", done=False, request_id=first.request_id, refused="refused: robot is falling")
+    again = driver.next_request(walk, refused)
+    assert again.kind == "walk" and again.request_id != first.request_id

@@ -170,6 +170,10 @@ class SkillDriver:
             return MotionRequest(current.kind, current.vx_mps, current.vy_mps, current.vtheta_radps,
                                  kick_foot=current.kick_foot, kick_style=current.kick_style, head=head,
                                  request_id=current.request_id)
+        if status.refused is not None and status.request_id == current.request_id:
+            # refused while the robot was falling, and it caught itself: the same id would stay
+            # refused for good, so the skill is asked for anew
+            current = self.request = MotionRequest("stand", request_id=current.request_id)
         if command.kick != "none":
             style = "side" if command.kick.startswith("side") else "forward"
             foot = command.kick.removeprefix("side_")
