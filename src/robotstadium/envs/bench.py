@@ -2,9 +2,9 @@
 
 - nao_soccer_steps_per_s, nao_soccer_sim_rtf: NaoSoccer-v0 stepped with seeded random walk and
   head actions (no kicks: a kick is 3 s of keyframes, not the walk's cost), camera on, in this
-  process; rtf is simulated seconds per wall second;
+  process; rtf is simulated seconds per wall second, rtf_cpu per CPU second of the process;
 - vector_speedup_2: gymnasium's AsyncVectorEnv with 2 environments (one process each), steps of
-  both per second against one environment's steps per second;
+  both per second against one environment's steps per second, in alternating rounds (median);
 - joints_steps_per_s: NaoSoccerJoints-v0 at 50 Hz, the stand pose with noise, camera on;
 - fsm_policy_goal_rate over fsm_policy_episodes seeded episodes (random start from the seed,
   the 180 s limit), FsmPolicy playing; played by `jobs` processes, a deterministic split.
@@ -46,43 +46,63 @@ def walking_actions(seed: int, count: int) -> list[dict]:
     return actions
 
 
-def soccer_speed(steps: int, seed: int) -> dict:
-    env = _make(time_limit_s=3600.0, robot_pose=(-2.0, 0.0, 0.0), ball_xy=(1.0, 1.0))
-    env.reset(seed=seed)
-    actions = walking_actions(seed, steps)
-    env.step(actions[0])  # the first step pays for compiled kernels and the camera's context
-    t0, sim0 = time.perf_counter(), env.unwrapped.sim.time_s
-    for action in actions:
-        *_, terminated, truncated, _ = env.step(action)
-        if terminated or truncated:
-            env.reset(seed=seed)
-    wall = time.perf_counter() - t0
-    sim_s = env.unwrapped.sim.time_s - sim0
-    env.close()
-    return {"nao_soccer_steps_per_s": round(steps / wall, 2), "nao_soccer_sim_rtf": round(sim_s / wall, 2)}
-
-
-def _env_thunk():
+def _speed_env():
     return _make(time_limit_s=3600.0, robot_pose=(-2.0, 0.0, 0.0), ball_xy=(1.0, 1.0))
 
 
-def vector_speedup(steps: int, seed: int, single_steps_per_s: float) -> dict:
+def _run_single(env, actions: list[dict], seed: int) -> tuple[float, float, float]:
+    """(wall s, this process's CPU s, simulated s) of stepping through `actions`."""
+    t0, cpu0 = time.perf_counter(), time.process_time()
+    for action in actions:
+        *_, terminated, truncated, _ = env.step(action)
+        if terminated or truncated:  # a goal by chance: play on from a new start
+            env.reset(seed=seed)
+    return time.perf_counter() - t0, time.process_time() - cpu0, len(actions) * env.unwrapped.decision_period_s
+
+
+def soccer_speed(steps: int, seed: int) -> dict:
+    env = _speed_env()
+    env.reset(seed=seed)
+    actions = walking_actions(seed, steps)
+    env.step(actions[0])  # the first step pays for compiled kernels and the camera's context
+    wall, cpu, sim_s = _run_single(env, actions, seed)
+    env.close()
+    # rtf_cpu: simulated seconds per CPU second of this process, what an idle core would give
+    return {"nao_soccer_steps_per_s": round(steps / wall, 2), "nao_soccer_sim_rtf": round(sim_s / wall, 2),
+            "nao_soccer_sim_rtf_cpu": round(sim_s / cpu, 2)}
+
+
+def vector_speedup(steps: int, seed: int, rounds: int = 3) -> dict:
+    """Rounds of one environment and of the AsyncVectorEnv, alternately: on a shared machine the
+    load drifts within minutes, and the median of the rounds' ratios is fairer than one long pair."""
     from gymnasium.vector import AsyncVectorEnv
 
-    envs = AsyncVectorEnv([_env_thunk, _env_thunk], context="spawn")
+    single = _speed_env()
+    single.reset(seed=seed)
+    envs = AsyncVectorEnv([_speed_env, _speed_env], context="spawn")
+    per_round = max(10, steps // rounds)
+    actions = walking_actions(seed, per_round * rounds + 1)
+    batch = [{k: np.stack([a[k]] * 2) for k in a} for a in actions]
+    ratios, vector_rates = [], []
     try:
         envs.reset(seed=seed)
-        actions = walking_actions(seed, steps + 1)
-        batch = [{k: np.stack([a[k]] * 2) for k in a} for a in actions]
         envs.step(batch[0])
-        t0 = time.perf_counter()
-        for action in batch[1:]:
-            envs.step(action)
-        wall = time.perf_counter() - t0
+        single.step(actions[0])
+        for k in range(rounds):
+            chunk = slice(1 + k * per_round, 1 + (k + 1) * per_round)
+            wall_single, _, _ = _run_single(single, actions[chunk], seed)
+            t0 = time.perf_counter()
+            for action in batch[chunk]:
+                envs.step(action)
+            vector_rate = 2 * per_round / (time.perf_counter() - t0)
+            vector_rates.append(vector_rate)
+            ratios.append(vector_rate / (per_round / wall_single))
     finally:
         envs.close()
-    vector_rate = 2 * steps / wall
-    return {"vector_2_steps_per_s": round(vector_rate, 2), "vector_speedup_2": round(vector_rate / single_steps_per_s, 3)}
+        single.close()
+    return {"vector_2_steps_per_s": round(statistics.median(vector_rates), 2),
+            "vector_speedup_2": round(statistics.median(ratios), 3),
+            "vector_speedup_2_rounds": [round(r, 3) for r in ratios]}
 
 
 def joints_speed(steps: int, seed: int) -> dict:
@@ -153,7 +173,7 @@ def run_env_bench(sections: tuple[str, ...] = SECTIONS, steps: int = 300, episod
         out.update(soccer_speed(steps, seed))
     if "vector" in sections:
         log("AsyncVectorEnv with 2 environments")
-        out.update(vector_speedup(steps, seed, out["nao_soccer_steps_per_s"]))
+        out.update(vector_speedup(steps, seed))
     if "joints" in sections:
         log("NaoSoccerJoints-v0 speed")
         out.update(joints_speed(5 * steps, seed))
