@@ -79,6 +79,8 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--random-episodes", type=int, default=20)
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--out", type=Path, default=Path("runs/ppo"))
+    parser.add_argument("--torch-threads", type=int, default=1,
+                        help="torch's threads (the stadium needs a core too; more threads than cores stall)")
     args = parser.parse_args(argv)
     if args.timesteps < 256 or args.random_episodes < 1:
         print("error: --timesteps must be at least 256 and --random-episodes at least 1", file=sys.stderr)
@@ -90,6 +92,9 @@ def main(argv: list[str] | None = None) -> int:
         print("error: needs stable-baselines3 and torch: pip install torch==2.13.0 && pip install -e '.[rl]'",
               file=sys.stderr)
         return 2
+    import torch
+
+    torch.set_num_threads(max(1, args.torch_threads))
     args.out.mkdir(parents=True, exist_ok=True)
     wall0 = time.perf_counter()
     env = Monitor(make_env())
