@@ -35,7 +35,9 @@ from robotstadium.representations import ActuatorCommand, MotionRequest, MotionS
 #: per axis (x m, y m, theta rad): a walk_to this near its target on an axis has arrived there
 AXIS_TOLERANCE = (0.012, 0.012, math.radians(3.0))
 DECISION_FILTER = 0.3  # of the offset's change taken per decision (about a step's averaging at 0.1 s)
-MIN_SPEED_FRACTION = 0.25
+#: slowest approach: forward, backward, sideways (m/s), turn (rad/s), in absolute units: a quarter of the 8 cm / 0.36 s
+#: walk's limits, where it was tuned (20/20 goals); a fraction of a faster walk's overshoots
+MIN_SPEEDS = (0.25 * 0.08 / 0.36, 0.25 * 0.05 / 0.36, 0.25 * 0.03 / 0.72, 0.25 * math.radians(20.0) / 0.72)
 #: the relative walk steered by velocities: the behavior's controller, slower near the target
 #: (the walk answers a new velocity only at its next step, 0.36 s later)
 TARGET_WALK = WalkControlConfig(position_gain_per_s=1.0, turn_gain_per_s=0.8, slow_down_within_m=0.3)
@@ -145,13 +147,15 @@ class SkillsMotion:
             return walk_velocities((float(f[0]), float(f[1])), None, TARGET_WALK)
         c = TARGET_WALK
         gains = (c.position_gain_per_s, c.position_gain_per_s, c.turn_gain_per_s)
-        top = (self.limits.max_forward_mps if f[0] >= 0 else self.limits.max_backward_mps,
-               self.limits.max_side_mps, self.limits.max_turn_radps)
+        forward = self.limits.max_forward_mps if f[0] >= 0 else self.limits.max_backward_mps
+        top = (min(forward, c.max_vx_mps), min(self.limits.max_side_mps, c.max_vy_mps),
+               min(self.limits.max_turn_radps, c.max_vtheta_radps))
         v = [0.0, 0.0, 0.0]
         for i in range(3):
             if self._axes[i]:
-                # at least MIN_SPEED_FRACTION of the limit: a crawl near the target never arrives
-                speed = min(top[i], max(MIN_SPEED_FRACTION * top[i], gains[i] * abs(float(f[i]))))
+                # at least MIN_SPEEDS: a crawl near the target never arrives
+                slowest = MIN_SPEEDS[i + 1 if i or f[0] < 0 else 0]
+                speed = min(top[i], max(slowest, gains[i] * abs(float(f[i]))))
                 v[i] = math.copysign(speed, float(f[i]))
         return v[0], v[1], v[2]
 
