@@ -25,6 +25,7 @@ def _register() -> None:
         "robotstadium.experiments.commands",
         "robotstadium.config.commands",
         "robotstadium.replay.commands",
+        "robotstadium.tools.env_bench_commands",
     ):
         try:
             mod = __import__(module, fromlist=["register"])
