@@ -31,7 +31,7 @@ def test_the_policy_never_reaches_into_the_stadium():
 def test_the_automaton_scores_from_the_camera_image():
     env = gym.make("robotstadium/NaoSoccer-v0", robot_pose=(1.0, -0.5, 30.0), ball_xy=(1.8, 0.0), time_limit_s=70.0)
     policy = FsmPolicy.for_env(env)
-    obs, _ = env.reset(seed=0)
+    obs, _ = env.reset(seed=1)
     policy.reset()
     states, ball_seen, info = set(), 0, {}
     for _ in range(700):

@@ -20,7 +20,7 @@ import math
 from dataclasses import dataclass, fields, replace
 from typing import Any, Mapping
 
-from robotstadium.experiments.episode import EpisodeConfig, validate
+from robotstadium.experiments.episode_config import EpisodeConfig, validate
 
 SHAPING_TERMS = ("robot_to_ball", "ball_to_goal", "fall")
 CONTROL_TICK_S = 0.010  # the stadium's control tick (StadiumConfig.control_timestep_s)

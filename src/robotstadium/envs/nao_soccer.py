@@ -13,7 +13,6 @@ from __future__ import annotations
 from typing import Any
 
 import gymnasium as gym
-import numpy as np
 from gymnasium.error import ResetNeeded
 
 from robotstadium.envs.config import SoccerEnvConfig, config_from_kwargs

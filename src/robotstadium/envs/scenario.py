@@ -15,10 +15,9 @@ import numpy as np
 
 from robotstadium.envs.config import SoccerEnvConfig
 from robotstadium.experiments import ball_rules
-from robotstadium.experiments.episode import EpisodeConfig, _random_ball_spot, draw_start
+from robotstadium.experiments.episode_config import EpisodeConfig, draw_start, random_ball_spot
 from robotstadium.stadium.simulation import Placement, Simulation
 
-TOUCH_DISTANCE_M = 0.25  # the robot this near the ball touched it last (as in the experiment)
 
 
 @dataclass
@@ -70,7 +69,7 @@ class SoccerScenario:
         truth = sim.truth()
         t, r, b = sim.time_s, truth.robots[0], truth.ball
         reward = 0.0
-        if math.hypot(b.x_m - r.x_m, b.y_m - r.y_m) < TOUCH_DISTANCE_M:
+        if math.hypot(b.x_m - r.x_m, b.y_m - r.y_m) < ball_rules.BALL_TOUCH_DISTANCE_M:
             self._last_touch = cfg.attack
         if self._was_upright and not r.upright:
             stats.falls += 1
@@ -90,7 +89,7 @@ class SoccerScenario:
             placed = True
         if t >= self._next_move:
             self._next_move += cfg.move_ball_every_s
-            sim.place_ball(*_random_ball_spot(self.rng, f, r.x_m, r.y_m))
+            sim.place_ball(*random_ball_spot(self.rng, cfg, r.x_m, r.y_m))
             stats.ball_moves += 1
             placed = True
         if t >= self._next_push:

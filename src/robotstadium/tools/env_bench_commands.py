@@ -10,7 +10,7 @@ import math
 
 import typer
 
-from robotstadium.cli import fail
+from robotstadium.errors import fail, report_bad_input_in
 
 
 def env_bench(
@@ -51,3 +51,4 @@ def env_bench(
 
 def register(app: typer.Typer) -> None:
     app.command("env-bench")(env_bench)
+    report_bad_input_in(app)
