@@ -27,10 +27,9 @@ GRAVITY_MPS2 = 9.81
 
 @dataclass(frozen=True)
 class StepAdjustConfig:
-    # Off by default: in play (curves, speed changes, the approach to the ball) it moved landings
-    # that needed no moving and the robot fell 21 times in 40 undisturbed episodes, against 10
-    # without (eval --episodes 40 --seed 1, 40/40 goals both). On, 2.0 N*s shoves on a robot
-    # walking straight at 0.32 m/s: 28/40 upright, against 25/40 off.
+    # Off by default: in 40 undisturbed episodes (eval --seed 1) it bought nothing (40/40 goals
+    # either way, 21 falls on against 20 off) and cost time (median 40.0 s to goal against 34.8);
+    # on, 2.0 N*s shoves on a robot walking straight at 0.32 m/s left 28/40 upright, off 25/40.
     enabled: bool = False
     # Landing shift per metre of capture-point error. Walking at 0.32 m/s, 2.0 N*s shoves from 40
     # seeded directions: 25 of 40 stood without any shift, 30 at gain 1, 31 at 1.5, 30 at 2. Two
