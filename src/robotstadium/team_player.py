@@ -19,7 +19,9 @@ from dataclasses import dataclass, field, replace
 from robotstadium.behavior.field_player import FieldPlayerBehavior
 from robotstadium.behavior.field_player_config import DEFAULT_FIELD_PLAYER
 from robotstadium.behavior.inputs import BehaviorInputs
+from robotstadium.behavior.set_piece import SetPieceConfig, at_spot, defender_spot, taker_spot
 from robotstadium.behavior.walk_control import WalkControlConfig, walk_velocities
+from robotstadium.gamecontroller.constants import ReturnMessage
 from robotstadium.gamecontroller.game_state_layer import GameStateBehavior, GameStateLayerConfig, KickOffPositions
 from robotstadium.gamecontroller.team_message import RoleIntent, TeamMessage, TeamMessageReceiver, encode_team_message
 from robotstadium.gamecontroller.tracker import GameStateTracker, TrackerConfig
@@ -70,6 +72,7 @@ class TeamPlayerConfig:
     heading_deadband_rad: float = math.radians(10.0)  # walking to a spot, smaller errors are left alone
     spot_std_xy_m: float = 0.10  # how well the referee's hand puts a robot on its spot
     spot_std_theta_rad: float = 0.15
+    set_piece: SetPieceConfig = field(default_factory=SetPieceConfig)
 
     @property
     def goalkeeper_number(self) -> int:
@@ -108,6 +111,7 @@ class TeamPlayer(Player):
         self._last_was_mine = False
         self._last_action: str | None = None
         self._standing_at: tuple[float, float] | None = None
+        self._set_piece_ready = False  # our taker stands at the ball: tell the GameController
         if c.start_pose is not None:
             self._put_at(c.start_pose)
 
@@ -157,7 +161,28 @@ class TeamPlayer(Player):
             if decision.action == "re_enter" and self._near(inputs.pose, (target.x_m, target.y_m), 0.3):
                 self.layer.reentry_done(game)
             return self._mine(request)
+        if decision.action == "set_piece_position":
+            return self._mine(self._set_piece(t, inputs, decision))
         return self._mine(self._stand())
+
+    def _set_piece(self, t: float, inputs: BehaviorInputs, decision) -> MotionRequest:
+        """Sub-mode 1: our striker walks behind the ball; their robots near it walk out."""
+        self._set_piece_ready = False
+        ball = team_ball(inputs.ball, self.mates.heard_from(t), t, self.team_config.roles)
+        pose = inputs.pose
+        if not (ball.valid and pose.valid):
+            return self._stand()
+        attack, sp = decision.attack_positive_x, self.team_config.set_piece
+        if decision.own_set_piece:
+            if self.role != "striker":
+                return self._stand()
+            spot = taker_spot((ball.x_m, ball.y_m), attack, self.field, sp)
+            self._set_piece_ready = at_spot((pose.x_m, pose.y_m, pose.theta_rad), spot, sp)
+        else:
+            spot = defender_spot((pose.x_m, pose.y_m), (ball.x_m, ball.y_m), attack, self.field, sp)
+            if spot is None:
+                return self._stand()
+        return self._go_to(pose, spot[:2], spot[2])
 
     def _play(self, t: float, inputs: BehaviorInputs, decision) -> MotionRequest:
         heard = self.mates.heard_from(t)
@@ -251,7 +276,7 @@ class TeamPlayer(Player):
     def outgoing(self, frame: SensorFrame) -> tuple[bytes, ...]:
         t = frame.time_s
         out = []
-        due = self.tracker.return_packet_due(t)
+        due = self.tracker.return_packet_due(t, self._return_message(t))
         if due is not None:
             out.append(due)
         if t + 1e-9 >= self._next_message_s:
@@ -259,6 +284,16 @@ class TeamPlayer(Player):
             self._sequence = (self._sequence + 1) % 256
             out.append(encode_team_message(self._message(t)))
         return tuple(out)
+
+    def _return_message(self, t: float) -> int:
+        """GOALKEEPER while we keep goal unflagged; READY_TO_EXECUTE while our taker is in place."""
+        game = self.tracker.state(t)
+        if self.is_goalkeeper and game.heard and not game.goalkeeper:
+            return ReturnMessage.GOALKEEPER
+        decision = self.decision
+        if self._set_piece_ready and decision is not None and decision.action == "set_piece_position":
+            return ReturnMessage.READY_TO_EXECUTE
+        return ReturnMessage.ALIVE
 
     def _message(self, t: float) -> TeamMessage:
         pose, ball = self.pose, self.ball

@@ -133,3 +133,41 @@ def test_failed_get_up_attempts_do_not_reset_the_incapable_count(up_s, removed):
         assert [r for r, _ in hand.placed] == [0]
         event = next(e for e in ref.events if e.kind == "penalty")
         assert 20.0 <= event.time_s <= 21.0 and event.detail["why"] == "fallen too long"
+
+
+def test_set_piece_sub_modes_in_the_packets_and_ready_to_execute_from_the_taking_team(sim):
+    from robotstadium.gamecontroller.codec import encode_return_data
+    from robotstadium.gamecontroller.constants import ReturnMessage
+    from robotstadium.gamecontroller.packets import ReturnData
+    from robotstadium.gamecontroller.set_piece import SetPieceTimings
+
+    fast = SetPieceTimings(signal_s=0.1, min_position_s=0.3, max_position_s=5.0, prepare_s=0.1)
+    ref = _playing(sim, set_piece=fast)
+    sim.place_ball(0.5, 2.2)
+    _ticks(sim, ref, 2)
+    assert ref.set_piece is not None and ref.gc_commands[-1] == "THROWIN:1"  # nobody touched: team 0's
+    modes = []
+    for k in range(120):
+        if k == 20:  # in sub-mode 1: the taking team says it is ready
+            ref.receive_return(0, encode_return_data(ReturnData(1, 1, ReturnMessage.READY_TO_EXECUTE)))
+        _ticks(sim, ref, 1)
+        packet = decode_game_control_data(ref.packet(sim.time_s))
+        modes.append(packet.set_piece_mode)
+    firsts = [m for i, m in enumerate(modes) if i == 0 or m != modes[i - 1]]
+    assert firsts == [0, 1, 2, None]
+    assert modes.index(2) <= 10 + 30 + 2  # PREPARE at 0.3 s after READY, not at 5 s
+    assert ref.gc_commands[-3:] == ["THROWIN:1:READY", "THROWIN:1:PREPARE", "THROWIN:1:EXECUTE"]
+
+
+def test_goalkeeper_return_message_moves_the_flag(sim):
+    from robotstadium.gamecontroller.codec import encode_return_data
+    from robotstadium.gamecontroller.constants import ReturnMessage
+    from robotstadium.gamecontroller.packets import ReturnData
+
+    ref = _playing(sim)
+    assert decode_game_control_data(ref.packet(sim.time_s)).teams[1].player(1).goalkeeper == 1
+    ref.receive_return(1, encode_return_data(ReturnData(2, 3, ReturnMessage.GOALKEEPER)))
+    ref.receive_return(1, encode_return_data(ReturnData(1, 2, ReturnMessage.GOALKEEPER)))  # not its team: ignored
+    team = decode_game_control_data(ref.packet(sim.time_s)).teams[1]
+    assert (team.player(1).goalkeeper, team.player(3).goalkeeper) == (0, 1)
+    assert decode_game_control_data(ref.packet(sim.time_s)).teams[0].player(1).goalkeeper == 1

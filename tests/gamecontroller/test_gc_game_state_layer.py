@@ -94,8 +94,33 @@ def test_their_kick_off_and_their_set_piece_forbid_the_ball():
     their_throw_in = _game(state=GameState.PLAYING, secondary_state=SecondaryState.THROW_IN, secondary_state_team=9)
     our_corner = _game(state=GameState.PLAYING, secondary_state=SecondaryState.CORNER_KICK, secondary_state_team=5)
     assert not behavior.decide(their_throw_in, 500.0).may_play_ball
-    assert behavior.decide(our_corner, 500.0).may_play_ball
+    # not even our own set piece is played before it is executed (the sub-modes below)
+    assert not behavior.decide(our_corner, 500.0).may_play_ball
     assert behavior.decide(our_corner, 500.0).secondary_state_name == "CORNER_KICK"
+
+
+@pytest.mark.parametrize("team", [5, 9])
+def test_set_piece_sub_modes_stand_position_stand_then_play(team):
+    """THROW_IN [team, 0] -> [team, 1] -> [team, 2] -> NORMAL, as measured on the real GameController."""
+    behavior = GameStateBehavior()
+    piece = dict(state=GameState.PLAYING, secondary_state=SecondaryState.THROW_IN, secondary_state_team=team)
+    actions = [behavior.decide(_game(**piece, set_piece_mode=mode), 500.0) for mode in (0, 1, 2)]
+    assert [d.action for d in actions] == ["stand", "set_piece_position", "stand"]
+    assert all(not d.may_play_ball and d.own_set_piece == (team == 5) for d in actions)
+    after = behavior.decide(_game(state=GameState.PLAYING, set_piece_mode=None), 500.0)
+    assert after.action == "play" and after.may_play_ball and after.own_set_piece is None
+
+
+def test_set_piece_mode_comes_from_the_second_info_byte():
+    tracker = GameStateTracker(TrackerConfig(team_number=5, player_number=2))
+    builder = PacketBuilder(MatchSetup(team_numbers=(5, 9)))
+    for mode in (0, 1, 2):
+        tracker.feed(builder.build(GameState.PLAYING, secondary_state=SecondaryState.GOAL_KICK,
+                                   secondary_state_info=(9, mode, 0, 0)), float(mode))
+        assert tracker.state(float(mode)).set_piece_mode == mode
+        assert GameStateBehavior().decide(tracker.state(float(mode)), float(mode)).own_set_piece is False
+    tracker.feed(builder.build(GameState.PLAYING, secondary_state_info=(9, 2, 0, 0)), 3.0)
+    assert tracker.state(3.0).set_piece_mode is None  # NORMAL: the byte means nothing
 
 
 def test_finished_beats_penalty_and_penalty_beats_ready():

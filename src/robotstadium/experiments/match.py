@@ -94,7 +94,7 @@ def route_datagrams(sim: Simulation, referee: Referee, players_per_team: int, co
             counters["team_messages"] += 1
             counters["team_bytes"] += len(data)
         elif head == RETURN_HEADER:
-            referee.returns_received += 1
+            referee.receive_return(robot, data)
             counters["returns"] += 1
         else:
             counters["dropped"] += 1

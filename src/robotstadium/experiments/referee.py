@@ -12,13 +12,15 @@ GameController sends are handed to every robot through the simulator.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 from robotstadium import team_setup
 from robotstadium.experiments import ball_rules
 from robotstadium.field import DEFAULT_FIELD, FieldConfig
-from robotstadium.gamecontroller.constants import GameState, Penalty, SecondaryState
+from robotstadium.gamecontroller.codec import PacketDecoder, decode_return_data
+from robotstadium.gamecontroller.constants import GameState, Penalty, ReturnMessage, SecondaryState
 from robotstadium.gamecontroller.sender import MatchSetup, PacketBuilder
+from robotstadium.gamecontroller.set_piece import SetPieceSequence, SetPieceTimings
 
 
 @dataclass(frozen=True)
@@ -36,7 +38,7 @@ class RefereeConfig:
     off_field_margin_m: float = 0.4
     goal_difference_limit: int = 10
     touch_distance_m: float = 0.2  # a robot this close to the ball touched it
-    set_piece_s: float = 10.0  # how long a throw-in / goal kick / corner is announced
+    set_piece: SetPieceTimings = field(default_factory=SetPieceTimings)
     players_per_team: int = 3
     field: FieldConfig = field(default_factory=lambda: DEFAULT_FIELD)
 
@@ -65,7 +67,7 @@ class Referee:
         self.played_s = 0.0  # PLAYING time of the current half
         self.score = [0, 0]
         self.kick_off_team_index = 0
-        self.secondary: tuple[int, int, float] = (SecondaryState.NORMAL, 0, 0.0)  # state, team index, until
+        self.set_piece: SetPieceSequence | None = None  # the throw-in, goal kick or corner under way
         self.penalties: dict[int, tuple[int, float]] = {}  # robot index -> (penalty, until time)
         self._fallen_since: dict[int, float] = {}
         self._up_since: dict[int, float] = {}
@@ -75,7 +77,12 @@ class Referee:
         self.events: list[RefereeEvent] = []
         self.goals: list[dict] = []
         self.finished = False
+        self._now_s = 0.0
         self.returns_received = 0
+        self.return_decoder = PacketDecoder(decode_return_data)
+        self.goalkeepers = list(setup.goalkeepers)
+        #: every decision as the automatic-referee command a real GameController takes (SPEC 7a)
+        self.gc_commands: list[str] = []
 
     # --- helpers -------------------------------------------------------------------------------
     def team_of(self, robot: int) -> int:
@@ -89,18 +96,27 @@ class Referee:
     def _event(self, t: float, kind: str, **detail) -> None:
         self.events.append(RefereeEvent(t, kind, detail))
 
+    def _command(self, text: str) -> None:
+        self.gc_commands.append(text)
+
     def _enter(self, state: int, t: float) -> None:
+        word = {GameState.READY: "READY", GameState.SET: "SET", GameState.PLAYING: "PLAY", GameState.FINISHED: "FINISH"}
+        if state in word:
+            self._command(f"STATE:{word[state]}")
+        if state == GameState.PLAYING:
+            self.set_piece = None
         self.state, self.state_since_s = state, t
         self._event(t, "state", state=GameState(state).name, first_half=self.first_half, score=list(self.score))
 
     # --- one tick ------------------------------------------------------------------------------
     def tick(self, sim) -> None:
-        t = sim.time_s
+        t = self._now_s = sim.time_s
         cfg = self.config
         if self.finished:
             self._send(sim, t)
             return
         if self.state == GameState.INITIAL and t - self.state_since_s >= cfg.initial_s:
+            self._command(f"KICKOFF:{self.setup.team_numbers[self.kick_off_team_index]}")
             self._enter(GameState.READY, t)
         elif self.state == GameState.READY and t - self.state_since_s >= cfg.ready_s:
             sim.place_ball(0.0, 0.0)
@@ -113,6 +129,7 @@ class Referee:
             self.played_s += sim.config.control_timestep_s
             truth = sim.truth()  # once a tick: it walks MuJoCo's contact list
             self._watch_ball(sim, t, truth)
+            self._step_set_piece(t)
             self._watch_robots(sim, t, truth=truth)
             if self.played_s >= cfg.half_s and not self.finished:
                 self._end_half(sim, t)
@@ -135,6 +152,8 @@ class Referee:
             self.goals.append({"t": round(t, 2), "team": team, "goal": colour,
                                "touched_last_by_team": self._last_touch_team, "own_goal": self._last_touch_team not in (None, team)})
             self._event(t, "goal", team=team, score=list(self.score))
+            self._command(f"SCORE:{self.setup.team_numbers[team]}")
+            self.set_piece = None
             self.kick_off_team_index = 1 - team
             self._last_touch_team = None
             if abs(self.score[0] - self.score[1]) >= self.config.goal_difference_limit:
@@ -147,9 +166,39 @@ class Referee:
         for_team = 1 - self._last_touch_team if self._last_touch_team is not None else 0
         secondary = {"throw_in": SecondaryState.THROW_IN, "goal_kick": SecondaryState.GOAL_KICK,
                      "corner_kick": SecondaryState.CORNER_KICK}[event.kind]
-        self.secondary = (secondary, for_team, t + self.config.set_piece_s)
+        self.set_piece = SetPieceSequence(secondary, for_team, t, self.config.set_piece)
+        self._command(self.set_piece.command(self.setup.team_numbers[for_team]))
         self._event(t, event.kind, for_team=for_team, x_m=round(event.x_m, 2), y_m=round(event.y_m, 2),
                     placed=[round(v, 2) for v in event.replace_xy_m])
+
+    def _step_set_piece(self, t: float) -> None:
+        """Sub-modes 0 -> 1 -> 2 -> NORMAL with the GameController's timings (SPEC 7a)."""
+        piece = self.set_piece
+        step = piece.due(t) if piece is not None else None
+        if piece is None or step is None:
+            return
+        piece.take(step, t)
+        self._command(piece.command(self.setup.team_numbers[piece.team_index], step))
+        self._event(t, "set_piece", step=step, for_team=piece.team_index, team_was_ready=piece.team_ready)
+        if piece.executed:
+            self.set_piece = None
+
+    def receive_return(self, robot: int, data: bytes) -> None:
+        """A robot's return packet: 3 moves its team's goalkeeper flag, 4 readies its set piece."""
+        packet = self.return_decoder.decode(data)
+        self.returns_received += 1
+        if packet is None:
+            return
+        team = self.team_of(robot)
+        if packet.team != self.setup.team_numbers[team]:
+            return  # a robot speaking for another team: the GameController ignores it too
+        if packet.message == ReturnMessage.GOALKEEPER and self.goalkeepers[team] != packet.player:
+            self.goalkeepers[team] = packet.player
+            self.builder.setup = replace(self.builder.setup, goalkeepers=tuple(self.goalkeepers))
+            self._event(self._now_s, "goalkeeper", team=team, player=packet.player)
+        elif packet.message == ReturnMessage.READY_TO_EXECUTE and self.set_piece is not None \
+                and self.set_piece.team_index == team:
+            self.set_piece.team_says_ready()
 
     def _watch_robots(self, sim, t: float, off_field: bool = True, truth=None) -> None:
         cfg = self.config
@@ -177,8 +226,12 @@ class Referee:
         self._fallen_since.pop(r, None)
         self._off_since.pop(r, None)
         self._sideline(sim, r)
-        self._event(t, "penalty", robot=r, team=self.team_of(r), player=r % self.config.players_per_team + 1,
+        player = r % self.config.players_per_team + 1
+        self._event(t, "penalty", robot=r, team=self.team_of(r), player=player,
                     penalty=Penalty(penalty).name, why=why, seconds=self.config.removal_s)
+        word = {Penalty.PICKUP_OR_INCAPABLE: "INCAPABLE" if "fallen" in why else "PICKUP",
+                Penalty.BALL_MANIPULATION: "BALL_MANIPULATION", Penalty.PHYSICAL_CONTACT: "PHYSICAL_CONTACT"}
+        self._command(f"PENALTY:{self.setup.team_numbers[self.team_of(r)]}:{player}:{word.get(penalty, 'PICKUP')}")
 
     def _sideline(self, sim, r: int) -> None:
         """The referee's hand: the robot stands on the touch line of its own half, facing in, on
@@ -202,6 +255,10 @@ class Referee:
             self.first_half = False
             self.played_s = 0.0
             self.kick_off_team_index = 1
+            self.set_piece = None
+            self._command("STATE:FINISH")
+            self._command("STATE:SECOND-HALF")
+            self._command(f"KICKOFF:{self.setup.team_numbers[1]}")
             sim.place_ball(0.0, 0.0)
             self._enter(GameState.READY, t)
         else:
@@ -217,16 +274,16 @@ class Referee:
         return int(max(0.0, self.config.half_s - self.played_s))
 
     def packet(self, t: float) -> bytes:
-        sec_state, sec_team, until = self.secondary
-        if t >= until:
-            sec_state, sec_team = SecondaryState.NORMAL, 0
+        piece = self.set_piece
+        sec_state = piece.kind if piece is not None else SecondaryState.NORMAL
+        info = (self.setup.team_numbers[piece.team_index], piece.mode, 0, 0) if piece is not None else (0, 0, 0, 0)
         penalties = {(self.team_of(r), r % self.config.players_per_team + 1): (p, int(max(0, until_p - t)))
                      for r, (p, until_p) in self.penalties.items()}
         return self.builder.build(
             self.state, first_half=self.first_half,
             kick_off_team=self.setup.team_numbers[self.kick_off_team_index],
             secondary_state=sec_state,
-            secondary_state_info=(self.setup.team_numbers[sec_team] if sec_state else 0, 0, 0, 0),
+            secondary_state_info=info,
             secs_remaining=self.secs_remaining(), scores=(self.score[0], self.score[1]), penalties=penalties,
         )
 

@@ -20,6 +20,7 @@ from robotstadium.gamecontroller.constants import (
     HL_MAX_PLAYERS,
     HL_PACKET_SIZE_BYTES,
     HL_VERSION,
+    NO_DROP_IN_TIME,
     RETURN_HEADER,
     RETURN_PACKET_SIZE_BYTES,
     RETURN_VERSION,
@@ -137,7 +138,7 @@ def decode_game_control_data(data: bytes) -> GameControlData:
         secondary_state=c.secondary_state,
         secondary_state_info=tuple(c.secondary_state_info),
         drop_in_team=c.drop_in_team,
-        drop_in_time=c.drop_in_time,
+        drop_in_time=None if c.drop_in_time == NO_DROP_IN_TIME else c.drop_in_time,
         secs_remaining=c.secs_remaining,
         secondary_time=c.secondary_time,
         teams=(_team(c.teams[0]), _team(c.teams[1])),
@@ -185,12 +186,12 @@ def encode_game_control_data(packet: GameControlData) -> bytes:
                 "kick_off_team",
                 "secondary_state",
                 "drop_in_team",
-                "drop_in_time",
                 "secs_remaining",
                 "secondary_time",
             )
         },
         "secondary_state_info": list(packet.secondary_state_info),
+        "drop_in_time": NO_DROP_IN_TIME if packet.drop_in_time is None else packet.drop_in_time,
         "teams": [_team_dict(team) for team in packet.teams],
     }
     return build_checked(_HL_COMPILED, values, "GameControlData")

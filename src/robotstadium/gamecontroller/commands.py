@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import signal
 import time
 from pathlib import Path
 
@@ -47,7 +48,7 @@ def decode(
         return
     for key, value in view.items():
         if key != "teams":
-            typer.echo(f"{key}: {value}")
+            typer.echo(f"{key}: {'none' if value is None else value}")
     for team in view.get("teams", []):
         typer.echo(f"team {team['team_number']}: score {team['score']}")
 
@@ -81,15 +82,18 @@ def listen(
     packets = []
     bound_port = client.port
     deadline = time.monotonic() + timeout_s
-    with client:
-        while len(packets) < count and time.monotonic() < deadline:
-            for packet in client.poll():
-                packets.append(packet)
-                if player:
-                    client.send_return(team, player, ReturnMessage.ALIVE)
-                if not as_json:
-                    typer.echo(f"packet {packet.packet_number}: {packet.state_name} {packet.secs_remaining} s")
-            time.sleep(0.01)  # non-blocking socket: poll at 100 Hz, like the player
+    stopped_by: list[str] = []
+
+    def stop(signum: int, _frame: object) -> None:
+        stopped_by.append(signal.Signals(signum).name)
+
+    # stopped by Ctrl-C or a kill, it still prints what it heard (a live capture is worth keeping)
+    previous = {sig: signal.signal(sig, stop) for sig in (signal.SIGINT, signal.SIGTERM)}
+    try:
+        _receive(client, packets, count, deadline, stopped_by, team, player, as_json)
+    finally:
+        for sig, handler in previous.items():
+            signal.signal(sig, handler)
     summary = {
         "bind": bind,
         "port": bound_port,
@@ -98,13 +102,27 @@ def listen(
         "foreign": client.foreign,
         "rejected": dict(client.decoder.rejections),
         "returns_sent": client.returns_sent,
-        "timed_out": len(packets) < count,
+        "timed_out": len(packets) < count and not stopped_by,
+        "stopped_by": stopped_by[0] if stopped_by else None,
         "packets": [game_control_data_json(p) for p in packets[:count]],
     }
     if as_json:
         typer.echo(json.dumps(summary))
     else:
         typer.echo(f"{len(packets)} packets, {client.received} datagrams, rejected {summary['rejected']}")
+
+
+def _receive(client: GameControllerClient, packets: list, count: int, deadline: float, stopped_by: list[str],
+             team: int, player: int, as_json: bool) -> None:
+    with client:
+        while len(packets) < count and time.monotonic() < deadline and not stopped_by:
+            for packet in client.poll():
+                packets.append(packet)
+                if player:
+                    client.send_return(team, player, ReturnMessage.ALIVE)
+                if not as_json:
+                    typer.echo(f"packet {packet.packet_number}: {packet.state_name} {packet.secs_remaining} s")
+            time.sleep(0.01)  # non-blocking socket: poll at 100 Hz, like the player
 
 
 @gc_app.command("sample")

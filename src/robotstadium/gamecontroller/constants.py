@@ -37,6 +37,8 @@ GAMECONTROLLER_RETURN_PORT = 3939  # the robots answer here
 #: kickOffTeam values that mean "dropped ball": GameControllers disagree, so both are accepted
 DROPPED_BALL_TEAMS = frozenset({128, 255})
 DROPPED_BALL = 128  # what our own encoder writes
+#: dropInTime before the first drop-in: the Java GameController sends the short -1 in every packet
+NO_DROP_IN_TIME = 0xFFFF
 
 
 class GameState(IntEnum):
@@ -105,6 +107,17 @@ class ReturnMessage(IntEnum):
     MAN_PENALISE = 0
     MAN_UNPENALISE = 1
     ALIVE = 2
+    # Not in the C header, which stops at 2: the 2024 Java GameController acts on both (SPEC 7a)
+    GOALKEEPER = 3  # the sender is now its team's goalkeeper: the GameController moves the flag
+    READY_TO_EXECUTE = 4  # the sender's team is ready to take its set piece: the sub-mode advances
+
+
+class SetPieceMode(IntEnum):
+    """secondaryStateInfo[1] during a set piece (SPEC 7a); EXECUTE returns to NORMAL."""
+
+    STAND_STILL = 0  # the referee signals the piece (and places the ball)
+    POSITION = 1  # robots may position, the defending team keeps its distance
+    PREPARE = 2  # robots stand still again until the piece is executed
 
 
 class SplCompetitionPhase(IntEnum):

@@ -2,7 +2,9 @@
 
 It maps the game as tracked from the packets (`TrackedGameState`) to what the player should do:
 INITIAL stand · READY go to the role's kick-off position · SET stand · PLAYING play the role ·
-penalised stand still · unpenalised re-enter from the touch line · FINISHED stop.
+a set piece by its sub-mode: stand, position (ours: take the ball; theirs: keep the distance),
+stand, and play once executed · penalised stand still · unpenalised re-enter from the touch
+line · FINISHED stop.
 It never sees the referee object; the lead wires its decision to the automaton and the motion
 layer. Positions are configured in the *attacking frame* (x towards the goal we attack) and
 returned in the field frame, so the side swap at half time is one sign.
@@ -14,23 +16,15 @@ import math
 from dataclasses import dataclass, field
 from typing import Literal
 
-from robotstadium.gamecontroller.constants import GameState, SecondaryState, name_of
+from robotstadium.gamecontroller.constants import GameState, SecondaryState, SetPieceMode, name_of
+from robotstadium.gamecontroller.packets import SET_PIECE_STATES
 from robotstadium.gamecontroller.tracker import TrackedGameState
 
-Action = Literal["stand", "go_to_kickoff_position", "play", "stand_still", "re_enter", "stop"]
+Action = Literal["stand", "go_to_kickoff_position", "play", "stand_still", "re_enter", "stop", "set_piece_position"]
 Role = Literal["goalkeeper", "striker", "supporter", "single"]
 
 #: secondary states during which only the team named in secondaryStateInfo[0] may touch the ball
-SET_PIECES = frozenset(
-    {
-        SecondaryState.DIRECT_FREEKICK,
-        SecondaryState.INDIRECT_FREEKICK,
-        SecondaryState.PENALTYKICK,
-        SecondaryState.CORNER_KICK,
-        SecondaryState.GOAL_KICK,
-        SecondaryState.THROW_IN,
-    }
-)
+SET_PIECES = SET_PIECE_STATES
 
 
 @dataclass(frozen=True)
@@ -85,6 +79,7 @@ class GameStateDecision:
     attack_positive_x: bool = True
     own_kick_off: bool | None = None  # None: dropped ball or no GameController
     may_play_ball: bool = True  # False while the ball is the opponents' (their kick-off, set piece)
+    own_set_piece: bool | None = None  # during a set piece: whether our team takes it
 
 
 class GameStateBehavior:
@@ -137,6 +132,14 @@ class GameStateBehavior:
             return GameStateDecision("stand", "set", may_play_ball=False, **base)
         if game.state != GameState.PLAYING:
             return GameStateDecision("stand", f"unknown state {game.state}", may_play_ball=False, **base)
+        if game.secondary_state in SET_PIECES:
+            own = game.secondary_state_team == game.team_number
+            if game.set_piece_mode == SetPieceMode.POSITION:
+                why = "our set piece: position" if own else "their set piece: keep the distance"
+                return GameStateDecision("set_piece_position", why, may_play_ball=False, own_set_piece=own, **base)
+            # sub-modes 0 and 2 (and any newer one): still until the piece is executed
+            mode = name_of(SetPieceMode, game.set_piece_mode if game.set_piece_mode is not None else -1)
+            return GameStateDecision("stand", f"set piece, {mode}", may_play_ball=False, own_set_piece=own, **base)
         if self._reentering(game, time_s):
             target = self.to_field(self.config.reentry_pose, attack)
             return GameStateDecision("re_enter", "unpenalised: walk back in", target=target, **base)

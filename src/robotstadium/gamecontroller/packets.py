@@ -23,6 +23,12 @@ from robotstadium.gamecontroller.constants import (
     name_of,
 )
 
+#: secondary states that are set pieces: secondaryStateInfo[0] is the team, [1] the sub-mode
+SET_PIECE_STATES = frozenset({
+    SecondaryState.DIRECT_FREEKICK, SecondaryState.INDIRECT_FREEKICK, SecondaryState.PENALTYKICK,
+    SecondaryState.CORNER_KICK, SecondaryState.GOAL_KICK, SecondaryState.THROW_IN,
+})
+
 
 @dataclass(frozen=True)
 class RobotInfo:
@@ -106,7 +112,7 @@ class GameControlData:
     secondary_state: int = SecondaryState.NORMAL
     secondary_state_info: tuple[int, int, int, int] = (0, 0, 0, 0)
     drop_in_team: int = 0
-    drop_in_time: int = 0  # seconds since the last drop-in
+    drop_in_time: int | None = None  # seconds since the last drop-in; None: none yet (0xFFFF)
     secs_remaining: int = 0  # in the half, signed (negative in stoppage time)
     secondary_time: int = 0  # e.g. seconds left in READY or of a free kick
     teams: tuple[TeamInfo, TeamInfo] = field(default_factory=lambda: (TeamInfo(), TeamInfo(team_number=1)))
@@ -116,6 +122,11 @@ class GameControlData:
             raise ValueError(f"a packet holds exactly 2 teams, got {len(self.teams)}")
         if len(self.secondary_state_info) != 4:
             raise ValueError("secondary_state_info has exactly 4 bytes")
+
+    @property
+    def set_piece_mode(self) -> int | None:
+        """secondaryStateInfo[1] (a `SetPieceMode`) while a set piece is on, else None."""
+        return self.secondary_state_info[1] if self.secondary_state in SET_PIECE_STATES else None
 
     def team(self, team_number: int) -> TeamInfo | None:
         """The team with this number, or None when the packet is not about it."""

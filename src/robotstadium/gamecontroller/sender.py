@@ -65,9 +65,10 @@ class PacketBuilder:
         scores: tuple[int, int] = (0, 0),
         penalties: Penalties | None = None,
         drop_in_team: int = 0,
-        drop_in_time: int = 0,
+        drop_in_time: int | None = None,
     ) -> GameControlData:
-        """`kick_off_team` is a team number, 128 for a dropped ball, None for the first team."""
+        """`kick_off_team` is a team number, 128 for a dropped ball, None for the first team;
+        `drop_in_time` None is "no drop-in yet", as the real GameController sends it."""
         penalties = penalties or {}
         for team_index, player in penalties:
             if team_index not in (0, 1) or not 1 <= player <= HL_MAX_PLAYERS:

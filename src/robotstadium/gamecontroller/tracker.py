@@ -59,6 +59,7 @@ class TrackedGameState:
     state_since_s: float = 0.0  # time of the first packet showing the current state
     secondary_state: int = SecondaryState.NORMAL
     secondary_state_team: int = 0  # the team a free kick / throw-in is for (secondaryStateInfo[0])
+    set_piece_mode: int | None = None  # a SetPieceMode during a set piece (secondaryStateInfo[1])
     first_half: bool = True
     kick_off_team: int = 0
     own_kick_off: bool | None = None  # None for a dropped ball (either team may play it)
@@ -66,6 +67,7 @@ class TrackedGameState:
     opponent_score: int = 0
     own_team_colour: int = 0
     penalty: int = Penalty.NONE  # the player's own
+    goalkeeper: bool = False  # the GameController lists this player as its team's goalkeeper
     penalty_since_s: float = 0.0  # time of the first packet showing the current penalty
     unpenalised_at_s: float | None = None  # when the last penalty ended (None: never penalised)
     secs_till_unpenalised: int = 0
@@ -159,6 +161,7 @@ class GameStateTracker:
             state_since_s=new_state_since,
             secondary_state=packet.secondary_state,
             secondary_state_team=packet.secondary_state_info[0],
+            set_piece_mode=packet.set_piece_mode,
             first_half=packet.first_half == 1,
             kick_off_team=packet.kick_off_team,
             own_kick_off=None if packet.dropped_ball else packet.kick_off_team == self.config.team_number,
@@ -166,6 +169,7 @@ class GameStateTracker:
             opponent_score=opponent.score,
             own_team_colour=own.team_colour,
             penalty=robot.penalty,
+            goalkeeper=robot.goalkeeper == 1,
             penalty_since_s=new_penalty_since,
             unpenalised_at_s=unpenalised_at,
             secs_till_unpenalised=robot.secs_till_unpenalised,
@@ -178,7 +182,11 @@ class GameStateTracker:
 
     # --- output ------------------------------------------------------------------------------
     def return_packet_due(self, time_s: float, message: int = ReturnMessage.ALIVE) -> bytes | None:
-        """The RGrt packet to send now (into `ActuatorCommand.send`), or None: one per period."""
+        """The RGrt packet to send now (into `ActuatorCommand.send`), or None: one per period.
+
+        `message` is ALIVE, or what the robot has to tell: GOALKEEPER while it keeps goal but is
+        not flagged as the goalkeeper, READY_TO_EXECUTE while its team's set piece can be taken
+        (repeated every period until the GameController acts: UDP may lose one)."""
         if not self._state.heard:
             return None
         if self._last_return_s is not None and time_s - self._last_return_s < self.config.return_period_s - 1e-9:
