@@ -184,6 +184,12 @@ def run_match(cfg: MatchConfig, on_tick: Callable[[float, list[int]], None] | No
         summary = _summary(referee, sim, wall0, n, completed, counters)
         summary["falls_by_state"] = dict(falls.by_state)
         summary["falls"] = falls.falls
+        robot_minutes = n * sim.time_s / 60.0
+        summary["falls_per_robot_minute"] = round(len(falls.falls) / robot_minutes, 3) if robot_minutes > 0 else None
+        summary["collisions"] = referee.pushing.collisions
+        summary["pushing_fouls"] = len(referee.pushing.fouls)
+        summary["own_goals"] = sum(1 for g in referee.goals if g["own_goal"])
+        summary["goals_without_a_touch"] = sum(1 for g in referee.goals if g["touched_last_by_robot"] is None)
         summary["brain_processes"] = brains.worker_processes
         summary["wall_time_by_part_s"] = {k: round(v, 1) for k, v in spent.items()}
         # the machine is shared: CPU time says what the match costs, wall time what it took

@@ -16,6 +16,7 @@ from dataclasses import dataclass, field, replace
 
 from robotstadium import team_setup
 from robotstadium.experiments import ball_rules
+from robotstadium.experiments.fouls import PushingConfig, PushingJudge
 from robotstadium.field import DEFAULT_FIELD, FieldConfig
 from robotstadium.gamecontroller.codec import PacketDecoder, decode_return_data
 from robotstadium.gamecontroller.constants import GameState, Penalty, ReturnMessage, SecondaryState
@@ -37,7 +38,7 @@ class RefereeConfig:
     off_field_after_s: float = 5.0
     off_field_margin_m: float = 0.4
     goal_difference_limit: int = 10
-    touch_distance_m: float = 0.2  # a robot this close to the ball touched it
+    pushing: PushingConfig = field(default_factory=PushingConfig)
     set_piece: SetPieceTimings = field(default_factory=SetPieceTimings)
     players_per_team: int = 3
     field: FieldConfig = field(default_factory=lambda: DEFAULT_FIELD)
@@ -72,7 +73,10 @@ class Referee:
         self._fallen_since: dict[int, float] = {}
         self._up_since: dict[int, float] = {}
         self._off_since: dict[int, float] = {}
-        self._last_touch_team: int | None = None
+        self._last_touch_robot: int | None = None
+        self._last_touch_s: float | None = None
+        self._ball_placed_s = -1.0  # touches before the referee's hand last placed the ball are void
+        self.pushing = PushingJudge(self.team_of, config.pushing)
         self._next_packet_s = 0.0
         self.events: list[RefereeEvent] = []
         self.goals: list[dict] = []
@@ -99,6 +103,15 @@ class Referee:
     def _command(self, text: str) -> None:
         self.gc_commands.append(text)
 
+    @property
+    def _last_touch_team(self) -> int | None:
+        return None if self._last_touch_robot is None else self.team_of(self._last_touch_robot)
+
+    def _place_ball(self, sim, x_m: float, y_m: float) -> None:
+        sim.place_ball(x_m, y_m)
+        self._ball_placed_s = sim.time_s
+        self._last_touch_robot = self._last_touch_s = None
+
     def _enter(self, state: int, t: float) -> None:
         word = {GameState.READY: "READY", GameState.SET: "SET", GameState.PLAYING: "PLAY", GameState.FINISHED: "FINISH"}
         if state in word:
@@ -119,15 +132,18 @@ class Referee:
             self._command(f"KICKOFF:{self.setup.team_numbers[self.kick_off_team_index]}")
             self._enter(GameState.READY, t)
         elif self.state == GameState.READY and t - self.state_since_s >= cfg.ready_s:
-            sim.place_ball(0.0, 0.0)
+            self._place_ball(sim, 0.0, 0.0)
             self._enter(GameState.SET, t)
         elif self.state == GameState.SET and t - self.state_since_s >= cfg.set_s:
             self._enter(GameState.PLAYING, t)
         elif self.state in (GameState.READY, GameState.SET):
-            self._watch_robots(sim, t, off_field=False)  # a robot that fell walking in is removed too
+            truth = sim.truth()
+            self._watch_contacts(sim, t, truth)
+            self._watch_robots(sim, t, off_field=False, truth=truth)  # a robot that fell walking in is removed too
         elif self.state == GameState.PLAYING:
             self.played_s += sim.config.control_timestep_s
             truth = sim.truth()  # once a tick: it walks MuJoCo's contact list
+            self._watch_contacts(sim, t, truth)
             self._watch_ball(sim, t, truth)
             self._step_set_piece(t)
             self._watch_robots(sim, t, truth=truth)
@@ -136,11 +152,19 @@ class Referee:
         self._release_penalties(sim, t)
         self._send(sim, t)
 
+    def _watch_contacts(self, sim, t: float, truth) -> None:
+        """The last touch and the pushing foul, both from the physics contacts."""
+        touch = truth.ball_last_touch
+        if touch is not None and touch.time_s > self._ball_placed_s and touch.robot not in self.penalties:
+            self._last_touch_robot, self._last_touch_s = touch.robot, touch.time_s
+        for foul in self.pushing.update(truth, ignore=set(self.penalties)):
+            self._event(t, "pushing", pusher=foul.pusher, victim=foul.victim, team=self.team_of(foul.pusher),
+                        pusher_approach_mps=foul.pusher_approach_mps, victim_approach_mps=foul.victim_approach_mps)
+            if foul.pusher not in self.penalties:
+                self._penalise(sim, foul.pusher, t, Penalty.PHYSICAL_CONTACT, "pushing")
+
     def _watch_ball(self, sim, t: float, truth) -> None:
         b = truth.ball
-        for r, robot in enumerate(truth.robots):
-            if r not in self.penalties and math.hypot(robot.x_m - b.x_m, robot.y_m - b.y_m) < self.config.touch_distance_m:
-                self._last_touch_team = self.team_of(r)
         last_attacks = None if self._last_touch_team is None else self.attacks(self._last_touch_team)
         event = ball_rules.ball_out(self.config.field, t, b.x_m, b.y_m, b.z_m, last_attacks)
         if event is None:
@@ -150,20 +174,23 @@ class Referee:
             team = 0 if self.attacks(0) == colour else 1
             self.score[team] += 1
             self.goals.append({"t": round(t, 2), "team": team, "goal": colour,
-                               "touched_last_by_team": self._last_touch_team, "own_goal": self._last_touch_team not in (None, team)})
+                               "touched_last_by_robot": self._last_touch_robot,
+                               "touched_last_by_team": self._last_touch_team,
+                               "last_touch_s": None if self._last_touch_s is None else round(self._last_touch_s, 3),
+                               "last_touch_from": "contacts",
+                               "own_goal": self._last_touch_team not in (None, team)})
             self._event(t, "goal", team=team, score=list(self.score))
             self._command(f"SCORE:{self.setup.team_numbers[team]}")
             self.set_piece = None
             self.kick_off_team_index = 1 - team
-            self._last_touch_team = None
             if abs(self.score[0] - self.score[1]) >= self.config.goal_difference_limit:
                 self._finish(t, "goal difference")
                 return
-            sim.place_ball(0.0, 0.0)
+            self._place_ball(sim, 0.0, 0.0)
             self._enter(GameState.READY, t)
             return
-        sim.place_ball(*event.replace_xy_m)
         for_team = 1 - self._last_touch_team if self._last_touch_team is not None else 0
+        self._place_ball(sim, *event.replace_xy_m)
         secondary = {"throw_in": SecondaryState.THROW_IN, "goal_kick": SecondaryState.GOAL_KICK,
                      "corner_kick": SecondaryState.CORNER_KICK}[event.kind]
         self.set_piece = SetPieceSequence(secondary, for_team, t, self.config.set_piece)
@@ -259,7 +286,7 @@ class Referee:
             self._command("STATE:FINISH")
             self._command("STATE:SECOND-HALF")
             self._command(f"KICKOFF:{self.setup.team_numbers[1]}")
-            sim.place_ball(0.0, 0.0)
+            self._place_ball(sim, 0.0, 0.0)
             self._enter(GameState.READY, t)
         else:
             self._finish(t, "end of the second half")

@@ -18,6 +18,7 @@ import numpy as np
 from robotstadium import kinematics, nao
 from robotstadium.representations import ActuatorCommand, CameraImage, SensorFrame
 from robotstadium.stadium import world
+from robotstadium.stadium.contacts import ContactWatch
 from robotstadium.stadium.camera_render import RobotCameraRenderer, sized_renderer
 from robotstadium.stadium.rendering import choose_backend
 from robotstadium.stadium.truth import RobotTruth, WorldTruth, quat_to_rpy, read_truth
@@ -74,6 +75,7 @@ class Simulation:
         self.data = mujoco.MjData(self.model)
         self.substeps = int(round(config.control_timestep_s / self.model.opt.timestep))
         self._index_model()
+        self.contacts = ContactWatch(self.model)
         self._nominal = (self.model.body_mass.copy(), self.model.body_inertia.copy(),
                          self.model.geom_friction.copy(), self.model.actuator_gainprm.copy())
         self._renderer: RobotCameraRenderer | None = None
@@ -167,6 +169,7 @@ class Simulation:
         d.qpos[self._ball_q + 3: self._ball_q + 7] = (1, 0, 0, 0)
         mujoco.mj_forward(m, d)
         self.time_s = 0.0
+        self.contacts.reset()
         self._ctrl_target = np.tile(q0, (self.robot_count, 1))
         self._stiffness = np.ones((self.robot_count, nao.JOINT_COUNT))
         self._set_gains(self._stiffness)
@@ -248,13 +251,18 @@ class Simulation:
         if not self._pushes and np.all(np.abs(gap) <= max_delta):
             self._ctrl_target = desired.copy()  # reached within the first substep: one call for all
             d.ctrl[self._act] = self._ctrl_target
-            mujoco.mj_step(m, d, nstep=self.substeps)
+            steady = True
         else:
-            for _ in range(self.substeps):
+            steady = False
+        self.contacts.begin_tick()
+        for k in range(self.substeps):
+            if not steady:
                 self._ctrl_target += np.clip(desired - self._ctrl_target, -max_delta, max_delta)
                 d.ctrl[self._act] = self._ctrl_target
                 self._apply_pushes(dt)
-                mujoco.mj_step(m, d)
+            mujoco.mj_step(m, d)
+            self.contacts.observe(d, self.time_s + (k + 1) * dt)
+        self.contacts.end_tick()
         self.time_s += self.substeps * dt
         self._check_stable()
         return self._frames(commands)

@@ -9,6 +9,8 @@ from typing import TYPE_CHECKING
 import mujoco
 import numpy as np
 
+from robotstadium.stadium.contacts import BallTouch
+
 if TYPE_CHECKING:
     from robotstadium.stadium.simulation import Simulation
 
@@ -32,6 +34,8 @@ class RobotTruth:
     pitch_rad: float
     upright: bool  # torso within 45 deg of vertical
     body_on_ground: bool  # some part other than the soles touches the carpet
+    vx_mps: float = 0.0  # the torso's velocity over the ground, field frame
+    vy_mps: float = 0.0
 
 
 @dataclass(frozen=True)
@@ -53,6 +57,10 @@ class WorldTruth:
     time_s: float
     robots: tuple[RobotTruth, ...]
     ball: BallTruth
+    #: the last robot whose geom touched the ball, from the physics contacts (None: none yet)
+    ball_last_touch: BallTouch | None = None
+    #: robots in contact with each other during the last control tick, as pairs (i < j)
+    robot_contacts: frozenset[tuple[int, int]] = frozenset()
 
 
 def read_truth(sim: "Simulation") -> WorldTruth:
@@ -67,12 +75,15 @@ def read_truth(sim: "Simulation") -> WorldTruth:
         rot = rot.reshape(3, 3)
         heading = math.atan2(rot[1, 0], rot[0, 0])
         roll, pitch, _ = quat_to_rpy(quat)
+        vel = d.qvel[sim._root_v[r]: sim._root_v[r] + 2]  # a free joint's linear velocity: world frame
         robots.append(RobotTruth(float(pos[0]), float(pos[1]), heading, float(pos[2]), roll, pitch,
-                                 bool(rot[2, 2] > math.cos(math.radians(45))), r in on_ground))
+                                 bool(rot[2, 2] > math.cos(math.radians(45))), r in on_ground,
+                                 float(vel[0]), float(vel[1])))
     b = d.qpos[sim._ball_q: sim._ball_q + 3]
     v = d.qvel[sim._ball_v: sim._ball_v + 3]
     return WorldTruth(float(sim.time_s), tuple(robots),
-                      BallTruth(float(b[0]), float(b[1]), float(b[2]), float(v[0]), float(v[1]), float(v[2])))
+                      BallTruth(float(b[0]), float(b[1]), float(b[2]), float(v[0]), float(v[1]), float(v[2])),
+                      sim.contacts.last_ball_touch, sim.contacts.robot_pairs)
 
 
 def _bodies_on_ground(sim: "Simulation") -> set[int]:

@@ -1,0 +1,70 @@
+"""Who touches the ball, and which robots touch each other, from MuJoCo's contact list.
+
+Read after every physics step (2 ms): a kick's contact lasts only a few steps, and the control
+tick (10 ms) would miss some. The result is ground truth for the referee (through
+`Simulation.truth()`), never for a player.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import mujoco
+import numpy as np
+
+BALL_GEOM = "orange_ball"
+
+
+@dataclass(frozen=True)
+class BallTouch:
+    robot: int  # index of the robot whose geom touched the ball
+    time_s: float  # the last physics step the contact was there
+
+
+def robot_of_geom(model: mujoco.MjModel) -> np.ndarray:
+    """For every geom the index of the robot it belongs to (names `r<k>_...`), or -1."""
+    out = np.full(model.ngeom, -1, dtype=np.int64)
+    for g in range(model.ngeom):
+        name = mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_GEOM, g) or ""
+        head = name.split("_", 1)[0]
+        if name.startswith("r") and "_" in name and head[1:].isdigit():
+            out[g] = int(head[1:])
+    return out
+
+
+class ContactWatch:
+    """`observe` after each physics step; `begin_tick` before a control tick's steps."""
+
+    def __init__(self, model: mujoco.MjModel) -> None:
+        self._robot = robot_of_geom(model)
+        self._ball = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_GEOM, BALL_GEOM)
+        if self._ball < 0:
+            raise KeyError(BALL_GEOM)
+        self.reset()
+
+    def reset(self) -> None:
+        self.last_ball_touch: BallTouch | None = None
+        #: pairs (i < j) of robots in contact during the last control tick
+        self.robot_pairs: frozenset[tuple[int, int]] = frozenset()
+        self._pairs: set[tuple[int, int]] = set()
+
+    def begin_tick(self) -> None:
+        self._pairs = set()
+
+    def end_tick(self) -> None:
+        self.robot_pairs = frozenset(self._pairs)
+
+    def observe(self, data: mujoco.MjData, time_s: float) -> None:
+        if data.ncon == 0:
+            return
+        geoms = data.contact.geom
+        robots = self._robot[geoms]
+        on_ball = geoms == self._ball
+        touching = np.where(on_ball[:, 0], robots[:, 1], np.where(on_ball[:, 1], robots[:, 0], -1))
+        touching = touching[touching >= 0]
+        if touching.size:
+            self.last_ball_touch = BallTouch(int(touching[-1]), time_s)
+        between = (robots[:, 0] >= 0) & (robots[:, 1] >= 0) & (robots[:, 0] != robots[:, 1])
+        if between.any():
+            for a, b in robots[between]:
+                self._pairs.add((int(min(a, b)), int(max(a, b))))
