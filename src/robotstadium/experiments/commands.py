@@ -131,9 +131,14 @@ def match(
     camera_fps: float = typer.Option(15.0, "--camera-fps", help="frames per second per robot (1..30)"),
     brain_processes: Optional[int] = typer.Option(
         None, "--brain-processes", help="worker processes for the robots' software (default: one per spare core)"),
+    gamecontroller: str = typer.Option("builtin", "--gamecontroller",
+                                       help="builtin | external: a real GameController broadcasts and is driven over TCP 8750"),
+    gc_host: str = typer.Option("127.0.0.1", "--gc-host", help="the external GameController's host"),
     json_out: bool = typer.Option(False, "--json"),
 ) -> None:
     """Two teams of three (cyan against magenta), refereed by the simulated GameController."""
+    if gamecontroller not in ("builtin", "external"):
+        _fail(f"--gamecontroller must be builtin or external, got {gamecontroller!r}")
     if not (math.isfinite(half_s) and 1.0 <= half_s <= 3600):
         _fail(f"--half-s must be in [1, 3600], got {half_s}")
     if not 1 <= players_per_team <= 3:
@@ -147,11 +152,13 @@ def match(
     from rich.console import Console
     from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
 
+    from robotstadium.experiments.external_gc import ExternalGcConfig, GameControllerUnavailable
     from robotstadium.experiments.match import MatchConfig, run_match
 
     out_dir = out or Path("runs") / ("match-" + time.strftime("%Y%m%d-%H%M%S"))
     cfg = MatchConfig(half_s=half_s, seed=seed, video=not no_video, out_dir=out_dir,
-                      players_per_team=players_per_team, camera_fps=camera_fps, brain_processes=brain_processes)
+                      players_per_team=players_per_team, camera_fps=camera_fps, brain_processes=brain_processes,
+                      gamecontroller=gamecontroller, external=ExternalGcConfig(host=gc_host))
     total = 2 * half_s + 70.0  # two halves, and INITIAL, READY, SET before each
     try:
         with Progress(TextColumn("[bold]match"), BarColumn(), TextColumn("{task.fields[score]}  {task.completed:.0f} s sim"),
@@ -163,9 +170,13 @@ def match(
                     bar.update(task, completed=t, score=f"cyan {score[0]} : {score[1]} magenta")
 
             summary = run_match(cfg, on_tick)
+    except GameControllerUnavailable as exc:
+        _fail(f"--gc-host {gc_host}: {exc}")
     except KeyboardInterrupt:
         typer.echo(f"interrupted: events and score so far are in {out_dir}", err=True)
         raise typer.Exit(130)
+    if summary.get("interrupted"):
+        typer.echo(f"interrupted: {summary['interrupted']}; what was written so far is in {out_dir}", err=True)
     typer.echo(f"{'completed' if summary['completed'] else 'stopped'}: cyan {summary['score'][0]} : "
                f"{summary['score'][1]} magenta after {summary['sim_time_s']} s simulated, rtf {summary['rtf']}; files in {out_dir}")
     if json_out:

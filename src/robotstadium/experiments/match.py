@@ -23,6 +23,7 @@ from robotstadium.gamecontroller.constants import RETURN_HEADER
 from robotstadium.gamecontroller.sender import MatchSetup
 from robotstadium.gamecontroller.team_message import TEAM_MESSAGE_HEADER
 from robotstadium.experiments.brains import BrainPool
+from robotstadium.experiments.external_gc import ExternalGameController, ExternalGcConfig, GameControllerLost
 from robotstadium.stadium.simulation import Placement, Simulation, StadiumConfig
 
 VIDEO_FPS = 5.0
@@ -41,6 +42,10 @@ class MatchConfig:
     referee: RefereeConfig | None = None
     #: worker processes that run some of the robots' software (0: all in this one)
     brain_processes: int = 0
+    #: "builtin": the referee broadcasts the packets itself; "external": a real GameController
+    #: does, driven by the referee over its automatic-referee interface
+    gamecontroller: str = "builtin"
+    external: ExternalGcConfig | None = None  # None: ExternalGcConfig() (its defaults)
 
 
 def start_placements(players_per_team: int) -> list[Placement]:
@@ -83,7 +88,8 @@ class FallCounter:
             self.upright[r] = robot.upright
 
 
-def route_datagrams(sim: Simulation, referee: Referee, players_per_team: int, counters: dict) -> None:
+def route_datagrams(sim: Simulation, referee: Referee, players_per_team: int, counters: dict,
+                    forward_return: Callable[[bytes], None] | None = None) -> None:
     for robot, data in sim.take_sent():
         head = data[:4]
         if head == TEAM_MESSAGE_HEADER:
@@ -95,6 +101,8 @@ def route_datagrams(sim: Simulation, referee: Referee, players_per_team: int, co
             counters["team_bytes"] += len(data)
         elif head == RETURN_HEADER:
             referee.receive_return(robot, data)
+            if forward_return is not None:
+                forward_return(data)
             counters["returns"] += 1
         else:
             counters["dropped"] += 1
@@ -116,15 +124,24 @@ def run_match(cfg: MatchConfig, on_tick: Callable[[float, list[int]], None] | No
         raise ValueError(f"players per team must be 1..{team_setup.MAX_PLAYERS_PER_TEAM}, got {cfg.players_per_team}")
     if not (math.isfinite(cfg.camera_fps) and 1.0 <= cfg.camera_fps <= 30.0):
         raise ValueError(f"camera rate must be 1..30 frames per second, got {cfg.camera_fps}")
+    if cfg.gamecontroller not in ("builtin", "external"):
+        raise ValueError(f"--gamecontroller must be builtin or external, got {cfg.gamecontroller!r}")
+    gc = None
+    team_numbers = MatchSetup().team_numbers
+    if cfg.gamecontroller == "external":
+        gc = ExternalGameController(cfg.external or ExternalGcConfig())
+        team_numbers = gc.start()  # GameControllerUnavailable before anything is built
     wall0, cpu0 = time.perf_counter(), time.process_time()
     n = 2 * cfg.players_per_team
     sim = Simulation(StadiumConfig.for_robots(n, camera_fps=cfg.camera_fps))
     placements = start_placements(cfg.players_per_team)
     frames = sim.reset(cfg.seed, placements, ball_xy_m=(0.0, 0.0))
     keeper = team_setup.goalkeeper_number(cfg.players_per_team)
-    setup = MatchSetup(players_per_team=cfg.players_per_team, goalkeepers=(keeper, keeper))
-    referee_config = replace(cfg.referee or RefereeConfig(), half_s=cfg.half_s, players_per_team=cfg.players_per_team)
+    setup = MatchSetup(team_numbers=team_numbers, players_per_team=cfg.players_per_team, goalkeepers=(keeper, keeper))
+    referee_config = replace(cfg.referee or RefereeConfig(), half_s=cfg.half_s, players_per_team=cfg.players_per_team,
+                             play_clears_penalties=gc is not None)
     referee = Referee(referee_config, setup)
+    referee.broadcast = gc is None
     descriptions = [TeamPlayerConfig(team_number=setup.team_numbers[r // cfg.players_per_team],
                                      player_number=r % cfg.players_per_team + 1,
                                      team_index=r // cfg.players_per_team,
@@ -150,6 +167,7 @@ def run_match(cfg: MatchConfig, on_tick: Callable[[float, list[int]], None] | No
     written_events = 0
     next_frame_s = 0.0
     completed = False
+    interrupted = None
     try:
         while not referee.finished:
             t0 = time.perf_counter()
@@ -158,7 +176,17 @@ def run_match(cfg: MatchConfig, on_tick: Callable[[float, list[int]], None] | No
             frames = sim.step(commands)
             t2 = time.perf_counter()
             referee.tick(sim)
-            route_datagrams(sim, referee, cfg.players_per_team, counters)
+            route_datagrams(sim, referee, cfg.players_per_team, counters, gc.forward_return if gc else None)
+            if gc is not None:
+                try:
+                    gc.pump(sim, referee)
+                except GameControllerLost as exc:
+                    interrupted = f"{exc} (at {sim.time_s:.1f} s simulated)"
+                    referee._event(sim.time_s, "interrupted", why=str(exc))
+                    break
+                ahead_s = sim.time_s - (time.perf_counter() - wall0)
+                if ahead_s > 0.02:
+                    time.sleep(ahead_s)  # never faster than the GameController's wall clock
             falls.update(sim, referee)
             if events_file:
                 for e in referee.events[written_events:]:
@@ -174,9 +202,14 @@ def run_match(cfg: MatchConfig, on_tick: Callable[[float, list[int]], None] | No
             spent["referee_and_logs"] += time.perf_counter() - t2
             if on_tick:
                 on_tick(sim.time_s, referee.score)
-        completed = True
+        completed = interrupted is None
     finally:
         brains.close()
+        if gc is not None:
+            gc.close()
+        if events_file:  # what the loop did not write yet (an interruption's event)
+            for e in referee.events[written_events:]:
+                events_file.write(json.dumps(e.to_json()) + "\n")
         if writer is not None:
             writer.close()
         if events_file:
@@ -191,6 +224,8 @@ def run_match(cfg: MatchConfig, on_tick: Callable[[float, list[int]], None] | No
         summary["own_goals"] = sum(1 for g in referee.goals if g["own_goal"])
         summary["goals_without_a_touch"] = sum(1 for g in referee.goals if g["touched_last_by_robot"] is None)
         summary["brain_processes"] = brains.worker_processes
+        summary["interrupted"] = interrupted
+        summary["gamecontroller"] = gc.summary() if gc is not None else {"mode": "builtin"}
         summary["wall_time_by_part_s"] = {k: round(v, 1) for k, v in spent.items()}
         # the machine is shared: CPU time says what the match costs, wall time what it took
         summary["cpu_time_s"] = round(time.process_time() - cpu0, 2)

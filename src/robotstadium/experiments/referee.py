@@ -41,6 +41,8 @@ class RefereeConfig:
     pushing: PushingConfig = field(default_factory=PushingConfig)
     set_piece: SetPieceTimings = field(default_factory=SetPieceTimings)
     players_per_team: int = 3
+    #: as a real GameController does (SPEC 7a): on with an external one, so both agree
+    play_clears_penalties: bool = False
     field: FieldConfig = field(default_factory=lambda: DEFAULT_FIELD)
 
 
@@ -81,6 +83,8 @@ class Referee:
         self.events: list[RefereeEvent] = []
         self.goals: list[dict] = []
         self.finished = False
+        #: False when a real GameController broadcasts instead (this referee then only commands it)
+        self.broadcast = True
         self._now_s = 0.0
         self.returns_received = 0
         self.return_decoder = PacketDecoder(decode_return_data)
@@ -118,6 +122,9 @@ class Referee:
             self._command(f"STATE:{word[state]}")
         if state == GameState.PLAYING:
             self.set_piece = None
+            if self.config.play_clears_penalties:
+                for r in list(self.penalties):
+                    self.penalties[r] = (self.penalties[r][0], t)  # released by the next tick
         self.state, self.state_since_s = state, t
         self._event(t, "state", state=GameState(state).name, first_half=self.first_half, score=list(self.score))
 
@@ -315,7 +322,7 @@ class Referee:
         )
 
     def _send(self, sim, t: float) -> None:
-        if t + 1e-9 < self._next_packet_s:
+        if not self.broadcast or t + 1e-9 < self._next_packet_s:
             return
         self._next_packet_s = t + self.config.packet_interval_s
         data = self.packet(t)

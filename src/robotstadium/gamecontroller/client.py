@@ -86,6 +86,11 @@ class GameControllerClient:
         self.returns_sent += 1
         return True
 
+    def send_to(self, data: bytes, address: tuple[str, int]) -> None:
+        """Any datagram to any address from this socket (a relay of other robots' return packets)."""
+        self._socket.sendto(data, address)
+        self.returns_sent += 1
+
     def close(self) -> None:
         self._socket.close()
 
