@@ -140,6 +140,20 @@ class BallPercept:
 
 
 @dataclass(frozen=True)
+class RobotPercept:
+    """Another robot seen in the image: where it stands, robot frame (m), and its team's colour."""
+
+    x_m: float
+    y_m: float
+    team_colour: str  # "cyan" or "magenta"
+    bearing_rad: float
+    image_x_px: float
+    image_y_px: float
+    width_px: float
+    located_by: str = "feet"  # "feet": the ground under its lowest pixel; "band": the band's height
+
+
+@dataclass(frozen=True)
 class Percepts:
     time_s: float
     camera: str
@@ -149,6 +163,7 @@ class Percepts:
     head_yaw_rad: float = 0.0
     head_pitch_rad: float = 0.0
     goals: tuple[GoalPercept, ...] = ()  # goals whose two posts are both in this image
+    robots: tuple[RobotPercept, ...] = ()  # other robots, nearest first
     #: the camera's pose in the robot frame when the image was taken (a
     #: localization.camera_geometry.CameraPose), so the behavior can ask what should have been
     #: in view; None when the provider does not know it

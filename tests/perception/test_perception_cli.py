@@ -39,19 +39,21 @@ def test_bench_names_a_missing_table(runner, tmp_path):
 
 
 def test_bench_prints_its_figures_as_the_last_line(runner, tmp_path):
-    res = runner.invoke(cli.app, ["perception-bench", "--out", str(tmp_path), "--samples", "3", "--pictures", "1", "--walks", "0", "--json"])
+    res = runner.invoke(cli.app, ["perception-bench", "--out", str(tmp_path), "--samples", "3", "--pictures", "1", "--walks", "0",
+                                  "--robot-samples", "3", "--json"])
     assert res.exit_code == 0, res.output
     figures = json.loads(res.stdout.strip().splitlines()[-1])
     for key in ("samples", "ball_recall", "ball_precision", "post_recall", "post_precision", "ball_error_rel_median",
                 "triangulation_error_m_median", "triangulation_error_deg_median", "filter_error_m_median",
-                "frame_ms_median"):
+                "frame_ms_median", "robot_recall", "robot_precision", "robot_distance_error_rel_median"):
         assert key in figures
     assert figures["samples"] == 3
     assert len((tmp_path / "samples.jsonl").read_text().splitlines()) == 3
     assert list(tmp_path.glob("sample_*.png"))
 
 
-@pytest.mark.parametrize("option, value", [("--samples", "0"), ("--walks", "-1"), ("--pixel-noise", "100")])
+@pytest.mark.parametrize("option, value", [("--samples", "0"), ("--walks", "-1"), ("--pixel-noise", "100"),
+                                           ("--robot-samples", "-1")])
 def test_bench_rejects_bad_options(runner, tmp_path, option, value):
     res = runner.invoke(cli.app, ["perception-bench", "--out", str(tmp_path), option, value])
     assert res.exit_code == 2 and f"error: {option}" in res.stderr

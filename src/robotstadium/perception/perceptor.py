@@ -3,6 +3,7 @@
 camera image --colour table--> labels --band scan--> posts, goals
                                        --stacks-->    beacons
                                        --orange-->    ball
+                                       --team bands-> robots
 Everything comes from the image's pixels, the joint angles it was taken with and the inertial
 unit's roll and pitch; nothing here knows the simulator.
 """
@@ -21,6 +22,7 @@ from robotstadium.perception.beacons import BeaconConfig, detect_beacons
 from robotstadium.perception.camera_model import CameraView, camera_view
 from robotstadium.perception.colour_table import ColourTable, load_default_table
 from robotstadium.perception.goal_posts import GoalPostConfig, detect_posts
+from robotstadium.perception.robots import RobotDetectorConfig, find_robots
 from robotstadium.representations import CameraImage, GoalPercept, Percepts, SensorFrame
 
 
@@ -30,6 +32,7 @@ class PerceptorConfig:
     posts: GoalPostConfig = dc_field(default_factory=GoalPostConfig)
     beacons: BeaconConfig = dc_field(default_factory=BeaconConfig)
     ball: BallConfig = dc_field(default_factory=BallConfig)
+    robots: RobotDetectorConfig = dc_field(default_factory=RobotDetectorConfig)
 
 
 @dataclass(frozen=True, eq=False)
@@ -84,6 +87,7 @@ def perceive_image(
         beacons=detect_beacons(labels, view, config.field, config.beacons),
         ball=find_ball(labels, view, config.field.ball, config.ball),
         head_yaw_rad=yaw, head_pitch_rad=pitch, goals=goals_from_posts(posts), view=view.pose,
+        robots=find_robots(labels, view, config.robots),
     )
     return Perception(percepts, labels, view)
 

@@ -26,6 +26,7 @@ from robotstadium.perception.camera_model import camera_view
 from robotstadium.perception.perceptor import perceive_image
 from robotstadium.representations import ActuatorCommand
 from robotstadium.tools import perception_scoring as score
+from robotstadium.tools.perception_robots import RobotBenchConfig, run_robot_samples
 from robotstadium.tools.perception_walk import WalkRunConfig, filter_run
 
 
@@ -40,6 +41,7 @@ class BenchConfig:
     pixel_noise_std: float = 0.0  # Gaussian noise added to every pixel (0-255 scale)
     walks: int = 3  # filter runs: about 6 s of computing each
     walk_duration_s: float = 10.0
+    robot_samples: int = 100  # scenes with six robots for the robot detector (perception_robots)
 
 
 def _wrap(a: float) -> float:
@@ -119,6 +121,8 @@ def run_bench(cfg: BenchConfig, table: ct.ColourTable, out: Path, progress: Call
             if progress is not None:
                 progress(k + 1)
     figures = score.summarize(rows)
+    if cfg.robot_samples > 0:
+        figures.update(run_robot_samples(RobotBenchConfig(samples=cfg.robot_samples, seed=cfg.seed), table, out))
     walks = []
     with open(out / "walks.jsonl", "w") as log:
         for w in range(cfg.walks):

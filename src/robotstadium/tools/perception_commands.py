@@ -66,6 +66,7 @@ def perception_bench_command(
     pictures: int = typer.Option(6, "--pictures", help="segmented frames with detections to write as PNG"),
     walks: int = typer.Option(3, "--walks", help="10 s walks under physics for the self-locator's error"),
     pixel_noise: float = typer.Option(0.0, "--pixel-noise", help="std of Gaussian noise added to each pixel (0-255)"),
+    robot_samples: int = typer.Option(100, "--robot-samples", help="scenes with six robots for the robot detector"),
     json_out: bool = typer.Option(False, "--json", help="print the figures as one JSON object, last line"),
 ) -> None:
     """Vision and triangulation figures on images rendered by the stadium."""
@@ -78,6 +79,8 @@ def perception_bench_command(
         _error(f"--pictures must be 0 or more, got {pictures}")
     if walks < 0:
         _error(f"--walks must be 0 or more, got {walks}")
+    if robot_samples < 0:
+        _error(f"--robot-samples must be 0 or more, got {robot_samples}")
     if not 0.0 <= pixel_noise <= 64.0:
         _error(f"--pixel-noise must be in [0, 64], got {pixel_noise}")
     if out.exists() and not out.is_dir():
@@ -88,7 +91,8 @@ def perception_bench_command(
         _error(str(exc))
     out.mkdir(parents=True, exist_ok=True)
     progress, advance = _progress(samples + walks, "perception bench")
-    config = bench.BenchConfig(samples=samples, seed=seed, pictures=pictures, walks=walks, pixel_noise_std=pixel_noise)
+    config = bench.BenchConfig(samples=samples, seed=seed, pictures=pictures, walks=walks, pixel_noise_std=pixel_noise,
+                               robot_samples=robot_samples)
     with progress:
         figures = bench.run_bench(config, colour_table, out, advance)
     for key, value in figures.items():
