@@ -18,6 +18,7 @@ from dataclasses import dataclass, field, replace
 
 from robotstadium.behavior.field_player import FieldPlayerBehavior
 from robotstadium.behavior.field_player_config import DEFAULT_FIELD_PLAYER
+from robotstadium.behavior.avoid import AvoidConfig, avoid
 from robotstadium.behavior.inputs import BehaviorInputs
 from robotstadium.behavior.set_piece import SetPieceConfig, at_spot, defender_spot, taker_spot
 from robotstadium.behavior.walk_control import WalkControlConfig, walk_velocities
@@ -27,6 +28,7 @@ from robotstadium.gamecontroller.team_message import RoleIntent, TeamMessage, Te
 from robotstadium.gamecontroller.tracker import GameStateTracker, TrackerConfig
 from robotstadium.motion.get_up import motion_for
 from robotstadium.motion.keyframes import MOTIONS_DIR
+from robotstadium.localization.robot_map import RobotMap
 from robotstadium.player import Player, PlayerConfig, make_triangulator
 from robotstadium.representations import HeadRequest, MotionRequest, RobotPose, SensorFrame
 from robotstadium.team_roles import (
@@ -73,6 +75,11 @@ class TeamPlayerConfig:
     spot_std_xy_m: float = 0.10  # how well the referee's hand puts a robot on its spot
     spot_std_theta_rad: float = 0.15
     set_piece: SetPieceConfig = field(default_factory=SetPieceConfig)
+    avoid: AvoidConfig = field(default_factory=AvoidConfig)
+    #: within this of the ball the striker contests it: other robots near it are not avoided
+    contest_ball_within_m: float = 0.5
+    #: the supporter's spot moves this far sideways off a robot standing on it
+    support_clearance_m: float = 0.5
 
     @property
     def goalkeeper_number(self) -> int:
@@ -112,6 +119,9 @@ class TeamPlayer(Player):
         self._last_action: str | None = None
         self._standing_at: tuple[float, float] | None = None
         self._set_piece_ready = False  # our taker stands at the ball: tell the GameController
+        self.robot_map = RobotMap("cyan" if c.team_index == 0 else "magenta")
+        self.obstacles: tuple = ()
+        self._walk_target: tuple[float, float] | None = None
         if c.start_pose is not None:
             self._put_at(c.start_pose)
 
@@ -130,6 +140,28 @@ class TeamPlayer(Player):
 
     # --- the top layer -------------------------------------------------------------------------
     def decide(self, frame: SensorFrame, inputs: BehaviorInputs) -> MotionRequest:
+        self._walk_target = None
+        request = self._decide(frame, inputs)
+        return self._around_robots(frame.time_s, inputs, request)
+
+    def _around_robots(self, t: float, inputs: BehaviorInputs, request: MotionRequest) -> MotionRequest:
+        """Every walk bent round the robots we see or are told of (the world model's robots)."""
+        self.robot_map.see(inputs.percepts, inputs.pose)
+        told = {p: (m.pose_x_m, m.pose_y_m, t) for p, m in self.mates.heard_from(t).items() if m.pose_valid}
+        self.obstacles = self.robot_map.obstacles(t, told)
+        if request.kind != "walk":
+            return request
+        target = self._walk_target
+        ball = inputs.ball
+        if target is None and ball.valid:  # the automaton walks to the ball
+            if math.hypot(ball.x_m - inputs.pose.x_m, ball.y_m - inputs.pose.y_m) < self.team_config.contest_ball_within_m:
+                return request
+            target = (ball.x_m, ball.y_m)
+        velocity = (request.vx_mps, request.vy_mps, request.vtheta_radps)
+        bent, blocked = avoid(velocity, inputs.pose, [(o.x_m, o.y_m) for o in self.obstacles], target, self.team_config.avoid)
+        return replace(request, vx_mps=bent[0], vy_mps=bent[1], vtheta_radps=bent[2]) if blocked else request
+
+    def _decide(self, frame: SensorFrame, inputs: BehaviorInputs) -> MotionRequest:
         t = frame.time_s
         self.tracker.feed_many(frame.received, t)
         self.mates.feed_many(frame.received, t)
@@ -200,7 +232,17 @@ class TeamPlayer(Player):
             return self._mine(self._stand())
         own_goal_x = -self.field.half_length_m if decision.attack_positive_x else self.field.half_length_m
         x, y, heading = support_target((ball.x_m, ball.y_m), own_goal_x, self.team_config.roles)
+        x, y = self._clear_of_robots(x, y)
         return self._mine(self._go_to(inputs.pose, (x, y), heading))
+
+    def _clear_of_robots(self, x: float, y: float) -> tuple[float, float]:
+        """A support spot with a robot on it moves sideways, to the side with more field."""
+        clearance = self.team_config.support_clearance_m
+        for o in self.obstacles:
+            if math.hypot(o.x_m - x, o.y_m - y) < clearance:
+                side = 1.0 if o.y_m <= y else -1.0
+                y = max(-self.field.half_width_m + 0.2, min(self.field.half_width_m - 0.2, y + side * clearance))
+        return x, y
 
     def _choose_role(self, t: float, inputs: BehaviorInputs, heard: dict[int, TeamMessage]) -> str:
         c = self.team_config
@@ -222,6 +264,7 @@ class TeamPlayer(Player):
         c = self.team_config
         if not pose.valid:
             return self._stand()
+        self._walk_target = target_xy
         dx, dy = target_xy[0] - pose.x_m, target_xy[1] - pose.y_m
         cos, sin = math.cos(pose.theta_rad), math.sin(pose.theta_rad)
         rel = (cos * dx + sin * dy, -sin * dx + cos * dy)

@@ -1,0 +1,55 @@
+"""The world model's robots (seen and told) and the walk bent round them."""
+
+from __future__ import annotations
+
+import math
+
+from robotstadium.behavior.avoid import avoid
+from robotstadium.localization.robot_map import RobotMap
+from robotstadium.representations import Percepts, RobotPercept, RobotPose
+
+POSE = RobotPose(0.0, 0.0, 0.0, 0.05, 0.05, True)
+
+
+def _seen(t, *robots):
+    return Percepts(t, "CameraTop", robots=tuple(RobotPercept(x, y, colour, math.atan2(y, x), 80, 60, 8) for x, y, colour in robots))
+
+
+def test_a_robot_in_the_way_slows_the_walk_and_steps_it_aside():
+    (vx, vy, vth), blocked = avoid((0.15, 0.0, 0.0), POSE, [(0.45, 0.05)])
+    assert blocked and vx < 0.15 and vy < 0.0 and vth == 0.0  # robot a little to the left: step right
+    (vx, vy, _), blocked = avoid((0.15, 0.0, 0.0), POSE, [(0.25, -0.05)])
+    assert blocked and vx == 0.0 and vy > 0.0
+
+
+def test_robots_beside_behind_far_or_beyond_the_target_are_not_in_the_way():
+    for obstacle in [(0.4, 0.5), (-0.4, 0.0), (1.5, 0.0)]:
+        assert avoid((0.15, 0.0, 0.0), POSE, [obstacle]) == ((0.15, 0.0, 0.0), False)
+    assert not avoid((0.15, 0.0, 0.0), POSE, [(0.5, 0.0)], target_xy=(0.3, 0.0))[1]
+    # a robot turned towards the obstacle walks into it: the field frame is taken into account
+    turned = RobotPose(0.0, 0.0, math.pi / 2, 0.05, 0.05, True)
+    assert avoid((0.15, 0.0, 0.0), turned, [(0.0, 0.45)])[1]
+
+
+def test_seen_robots_go_to_the_field_merge_and_are_forgotten():
+    rm = RobotMap("cyan")
+    pose = RobotPose(1.0, 1.0, math.pi / 2, 0.05, 0.05, True)
+    rm.see(_seen(0.0, (1.0, 0.0, "magenta")), pose)  # 1 m in front of a robot facing +y
+    rm.see(_seen(0.1, (1.1, 0.0, "magenta")), pose)
+    (o,) = rm.obstacles(0.2)
+    assert math.dist((o.x_m, o.y_m), (1.0, 2.05)) < 0.01 and not o.teammate and o.source == "seen"
+    rm.see(_seen(0.1, (3.0, 0.0, "cyan")), pose)  # an image already taken in: ignored
+    assert len(rm.obstacles(0.2)) == 1
+    assert rm.obstacles(10.0) == ()
+
+
+def test_a_teammates_report_replaces_the_robot_of_our_colour_seen_near_it():
+    rm = RobotMap("cyan")
+    rm.see(_seen(0.0, (1.0, 0.0, "cyan"), (2.0, 0.0, "magenta")), POSE)
+    obstacles = rm.obstacles(0.5, teammates={2: (1.2, 0.1, 0.4), 3: (-2.0, 0.0, 0.4)})
+    assert sorted((o.source, o.teammate, round(o.x_m, 1)) for o in obstacles) == [
+        ("seen", False, 2.0), ("told", True, -2.0), ("told", True, 1.2)]
+    bad_pose = RobotPose(0.0, 0.0, 0.0, 2.0, 0.5, True)
+    rm2 = RobotMap("cyan")
+    rm2.see(_seen(0.0, (1.0, 0.0, "magenta")), bad_pose)
+    assert rm2.obstacles(0.1) == ()
