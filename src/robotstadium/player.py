@@ -93,6 +93,7 @@ class Player:
         self.percepts: Percepts | None = None
         self.last_image: np.ndarray | None = None
         self._started = False
+        self._seeded_with: RobotPose | None = None
 
     def step(self, frame: SensorFrame) -> ActuatorCommand:
         if not self._started:
@@ -111,9 +112,19 @@ class Player:
         # behavior: the automaton decides
         inputs = BehaviorInputs(frame.time_s, percepts, self.pose, self.ball, self.status, self.config.attack)
         request = self.decide(frame, inputs)
+        self._seed_from_triangulation()
         # motion: joint targets for this tick; the camera the behavior wants to look through
         command, self.status = self.motion.step(frame, request)
         return replace(command, cameras=(request.head.camera,), send=self.outgoing(frame))
+
+    def _seed_from_triangulation(self) -> None:
+        """E2's triangulated pose, once, into the particle filter (it is the better fix)."""
+        memory = getattr(self.behavior, "memory", None)
+        located = getattr(memory, "located", None)
+        if located is not None and memory.located_source == "triangulation" and located is not self._seeded_with:
+            self._seeded_with = located
+            self.self_locator.seed(located)
+            self.pose = self.self_locator.pose
 
     def decide(self, frame: SensorFrame, inputs: BehaviorInputs) -> MotionRequest:
         """The paper's single-player automaton; a team player puts the game state above it."""

@@ -19,6 +19,7 @@ from dataclasses import dataclass, field, replace
 from robotstadium.behavior.field_player import FieldPlayerBehavior
 from robotstadium.behavior.field_player_config import DEFAULT_FIELD_PLAYER
 from robotstadium.behavior.avoid import AvoidConfig, avoid
+from robotstadium.behavior.head_glance import GlanceConfig, HeadGlance
 from robotstadium.behavior.inputs import BehaviorInputs
 from robotstadium.behavior.set_piece import SetPieceConfig, at_spot, defender_spot, taker_spot
 from robotstadium.behavior.walk_control import WalkControlConfig, walk_velocities
@@ -80,6 +81,9 @@ class TeamPlayerConfig:
     contest_ball_within_m: float = 0.5
     #: the supporter's spot moves this far sideways off a robot standing on it
     support_clearance_m: float = 0.5
+    glance: GlanceConfig = field(default_factory=GlanceConfig)
+    #: no glance away while the ball is nearer than this (the striker is about to kick)
+    glance_ball_beyond_m: float = 1.0
 
     @property
     def goalkeeper_number(self) -> int:
@@ -122,6 +126,7 @@ class TeamPlayer(Player):
         self.robot_map = RobotMap("cyan" if c.team_index == 0 else "magenta")
         self.obstacles: tuple = ()
         self._walk_target: tuple[float, float] | None = None
+        self.glance = HeadGlance(self.field, c.glance)
         if c.start_pose is not None:
             self._put_at(c.start_pose)
 
@@ -142,7 +147,21 @@ class TeamPlayer(Player):
     def decide(self, frame: SensorFrame, inputs: BehaviorInputs) -> MotionRequest:
         self._walk_target = None
         request = self._decide(frame, inputs)
-        return self._around_robots(frame.time_s, inputs, request)
+        request = self._around_robots(frame.time_s, inputs, request)
+        return self._glance(frame.time_s, inputs, request)
+
+    def _glance(self, t: float, inputs: BehaviorInputs, request: MotionRequest) -> MotionRequest:
+        """The head to a landmark for a moment when the pose grows uncertain (not near the ball,
+        not while the striker's automaton seeks goals or kicks, only walking or standing)."""
+        decision = self.decision
+        ball = inputs.ball
+        far = not ball.valid or math.hypot(ball.x_m - inputs.pose.x_m, ball.y_m - inputs.pose.y_m) > self.team_config.glance_ball_beyond_m
+        striking = self.goalkeeper is None and self.role == "striker" and decision is not None and decision.action == "play"
+        allowed = (decision is not None and decision.action in ("play", "re_enter", "go_to_kickoff_position")
+                   and request.kind in ("walk", "stand") and far and inputs.motion.fallen == "upright"
+                   and (not striking or self.behavior.state == "E5"))
+        head = self.glance.head(t, inputs.pose, allowed)
+        return request if head is None else replace(request, head=head)
 
     def _around_robots(self, t: float, inputs: BehaviorInputs, request: MotionRequest) -> MotionRequest:
         """Every walk bent round the robots we see or are told of (the world model's robots)."""

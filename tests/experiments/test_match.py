@@ -36,6 +36,14 @@ def test_robots_talked_to_the_referee_and_each_other_within_the_budget(short_mat
     assert summary["return_packets"] > 0  # ALIVE answers to the GameController
     assert summary["team_messages"] > 0 and summary["team_message_bitrate_bps"] < 1e6
     assert summary["rtf"] > 0 and set(summary["falls_by_state"]) <= {"INITIAL", "READY", "SET", "PLAYING", "FINISHED"}
+    assert summary["falls_per_robot_minute"] == round(len(summary["falls"]) / (2 * summary["sim_time_s"] / 60), 3)
+    for key in ("collisions", "pushing_fouls", "own_goals", "localization_valid_share"):
+        assert key in summary
+    # the robots told their poses in PLAYING: the errors are measured, not assumed
+    assert summary["localization_samples"] > 0
+    if summary["localization_error_m_median"] is not None:
+        assert 0.0 <= summary["localization_error_m_median"] <= summary["localization_error_m_p95"]
+    assert summary["gamecontroller"] == {"mode": "builtin"} and summary["interrupted"] is None
 
 
 def test_start_placements_are_on_own_touch_lines():

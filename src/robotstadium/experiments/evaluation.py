@@ -96,12 +96,16 @@ def aggregate(summaries: list[dict], wall_time_s: float) -> dict:
     times = [s["time_to_goal_s"] for s in goals if s.get("time_to_goal_s") is not None]
     coverage = {f"T{k}": int(sum(s.get("transition_counts", {}).get(f"T{k}", 0) for s in summaries)) for k in range(1, 14)}
     falls = [s["falls"] for s in summaries if s.get("falls") is not None]
+    # every episode's once-a-second errors pooled: the figures over all ticks, not per episode
+    loc = [e for s in summaries for e in s.get("localization_errors_m_1hz") or ()]
     return {
         "episodes": n,
         "goal_rate": round(len(goals) / n, 3) if n else None,
         "time_to_goal_s_median": round(float(np.median(times)), 2) if times else None,
         "time_to_goal_s_p90": round(float(np.percentile(times, 90)), 2) if times else None,
         "falls_per_episode": round(float(np.mean(falls)), 3) if falls else None,
+        "localization_error_m_median": round(float(np.median(loc)), 3) if loc else None,
+        "localization_error_m_p95": round(float(np.percentile(loc, 95)), 3) if loc else None,
         "transition_coverage": coverage,
         "outcomes": {k: sum(1 for s in summaries if s.get("outcome") == k) for k in ("goal", "own_goal", "timeout", "error")},
         "wall_time_s": round(wall_time_s, 1),

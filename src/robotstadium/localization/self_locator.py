@@ -74,6 +74,8 @@ class SelfLocatorConfig:
     #: from the last estimate. Moving 300 particles 100 times a second was a third of a match's
     #: player time, for increments of a millimetre.
     motion_batch_ticks: int = 5
+    #: share of the particles a triangulated pose (E2) takes over
+    seed_share: float = 0.5
 
 
 DEFAULT_SELF_LOCATOR = SelfLocatorConfig()
@@ -116,6 +118,24 @@ class SelfLocator:
     @property
     def pose(self) -> RobotPose:
         return self._pose
+
+    def seed(self, pose: RobotPose, share: float | None = None) -> None:
+        """A triangulated pose (E2's) put into the cloud: a share of the particles, the worst
+        weighted, move round it. A filter that drifted while the head tracked the ball comes back
+        at once instead of waiting for the landmarks' slow pull."""
+        cfg = self.config
+        share = cfg.seed_share if share is None else share
+        n = self.particles.shape[0]
+        k = max(1, min(n, int(round(share * n))))
+        sxy = pose.std_xy_m if math.isfinite(pose.std_xy_m) else cfg.inject_xy_std_m
+        sth = pose.std_theta_rad if math.isfinite(pose.std_theta_rad) else cfg.inject_theta_std_rad
+        worst = np.argsort(self.weights)[:k]
+        mean = np.array([pose.x_m, pose.y_m, pose.theta_rad])
+        self.particles[worst] = mean + self._rng.normal(0.0, 1.0, (k, 3)) * np.array([sxy, sxy, sth])
+        self.particles[worst, 2] = wrap_rad(self.particles[worst, 2])
+        self.weights = np.full(n, 1.0 / n)
+        self.injected_total += k
+        self._pose = self._estimated = self._estimate(recluster=True)
 
     def _uniform(self, n: int) -> np.ndarray:
         hx, hy = self.field.half_length_m, self.field.half_width_m
