@@ -31,6 +31,7 @@ def _register() -> None:
         "robotstadium.gamecontroller.commands",
         "robotstadium.tools.perception_commands",
         "robotstadium.experiments.commands",
+        "robotstadium.experiments.tournament_commands",
     ):
         try:
             mod = __import__(module, fromlist=["register"])

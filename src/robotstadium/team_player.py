@@ -82,6 +82,9 @@ class TeamPlayerConfig:
     #: the supporter's spot moves this far sideways off a robot standing on it
     support_clearance_m: float = 0.5
     glance: GlanceConfig = field(default_factory=GlanceConfig)
+    #: False: the paper's field player on every robot (no goalkeeper, no striker/supporter split),
+    #: under the same game-state layer; the team a tournament plays the roles against
+    roles_enabled: bool = True
     #: no glance away while the ball is nearer than this (the striker is about to kick)
     glance_ball_beyond_m: float = 1.0
 
@@ -101,7 +104,8 @@ class TeamPlayerConfig:
 class TeamPlayer(Player):
     def __init__(self, config: TeamPlayerConfig) -> None:
         self.team_config = config
-        self.is_goalkeeper = config.player_number == config.goalkeeper_number and GoalkeeperBehavior is not None
+        self.is_goalkeeper = (config.roles_enabled and config.player_number == config.goalkeeper_number
+                              and GoalkeeperBehavior is not None)
         super().__init__(PlayerConfig(attack="yellow" if config.team_index == 0 else "blue"))
         c = config
         reentry = team_setup.reentry_point(c.player_number)
@@ -266,7 +270,7 @@ class TeamPlayer(Player):
     def _choose_role(self, t: float, inputs: BehaviorInputs, heard: dict[int, TeamMessage]) -> str:
         c = self.team_config
         others = claims_from_messages(heard, c.goalkeeper_number)
-        if not others:
+        if not others or not c.roles_enabled:
             return "striker"  # nobody heard: the paper's single player
         mine = RoleClaim(c.player_number, self._time_to_ball(t), self.role == "striker", inputs.motion.fallen != "upright")
         return "striker" if choose_striker(others + [mine], c.roles) == c.player_number else "supporter"

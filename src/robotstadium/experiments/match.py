@@ -48,6 +48,13 @@ class MatchConfig:
     #: does, driven by the referee over its automatic-referee interface
     gamecontroller: str = "builtin"
     external: ExternalGcConfig | None = None  # None: ExternalGcConfig() (its defaults)
+    #: each team's players by name (TEAM_KINDS): cyan first
+    teams: tuple[str, str] = ("team", "team")
+
+
+#: the players a team can field: "team" with roles (goalkeeper, striker, supporter), "paper" three
+#: copies of the paper's field player
+TEAM_KINDS = ("team", "paper")
 
 
 def start_placements(players_per_team: int) -> list[Placement]:
@@ -162,6 +169,9 @@ def run_match(cfg: MatchConfig, on_tick: Callable[[float, list[int]], None] | No
         raise ValueError(f"players per team must be 1..{team_setup.MAX_PLAYERS_PER_TEAM}, got {cfg.players_per_team}")
     if not (math.isfinite(cfg.camera_fps) and 1.0 <= cfg.camera_fps <= 30.0):
         raise ValueError(f"camera rate must be 1..30 frames per second, got {cfg.camera_fps}")
+    for name in cfg.teams:
+        if name not in TEAM_KINDS:
+            raise ValueError(f"unknown team {name!r} (known: {', '.join(TEAM_KINDS)})")
     if cfg.gamecontroller not in ("builtin", "external"):
         raise ValueError(f"--gamecontroller must be builtin or external, got {cfg.gamecontroller!r}")
     gc = None
@@ -184,7 +194,8 @@ def run_match(cfg: MatchConfig, on_tick: Callable[[float, list[int]], None] | No
                                      player_number=r % cfg.players_per_team + 1,
                                      team_index=r // cfg.players_per_team,
                                      players_per_team=cfg.players_per_team,
-                                     start_pose=(placements[r].x_m, placements[r].y_m, placements[r].theta_rad))
+                                     start_pose=(placements[r].x_m, placements[r].y_m, placements[r].theta_rad),
+                                     roles_enabled=cfg.teams[r // cfg.players_per_team] == "team")
                     for r in range(n)]
     brains = BrainPool(make_team_player, descriptions, cfg.brain_processes)
     out = Path(cfg.out_dir) if cfg.out_dir else None
@@ -266,6 +277,7 @@ def run_match(cfg: MatchConfig, on_tick: Callable[[float, list[int]], None] | No
         summary["goals_without_a_touch"] = sum(1 for g in referee.goals if g["touched_last_by_robot"] is None)
         summary["brain_processes"] = brains.worker_processes
         summary["interrupted"] = interrupted
+        summary["teams"] = list(cfg.teams)
         summary["gamecontroller"] = gc.summary() if gc is not None else {"mode": "builtin"}
         summary["wall_time_by_part_s"] = {k: round(v, 1) for k, v in spent.items()}
         # the machine is shared: CPU time says what the match costs, wall time what it took

@@ -1,0 +1,63 @@
+"""`robotstadium tournament`: seeded matches between two teams, results in SQLite, the table."""
+
+from __future__ import annotations
+
+import json
+import math
+from pathlib import Path
+
+import typer
+
+from robotstadium.cli import fail as _fail
+
+
+def tournament(
+    matches: int = typer.Option(10, "--matches", help="how many matches (sides swap every other one)"),
+    team_a: str = typer.Option("team", "--team-a", help="team: roles (goalkeeper, striker, supporter) | paper"),
+    team_b: str = typer.Option("paper", "--team-b", help="paper: three copies of the paper's field player | team"),
+    half_s: float = typer.Option(120.0, "--half-s", help="length of each half (simulated seconds)"),
+    jobs: int = typer.Option(1, "--jobs", help="matches played at once, one process each"),
+    seed: int = typer.Option(0, "--seed", help="match k plays seed + k"),
+    out: Path = typer.Option(Path("runs/tournament"), "--out", help="folder for the SQLite results and each match"),
+    resume: bool = typer.Option(False, "--resume", help="play only the matches not yet stored in --out"),
+    json_out: bool = typer.Option(False, "--json"),
+) -> None:
+    """Seeded matches between two teams: wins, draws, goals, a 95 % interval of the goal difference."""
+    from robotstadium.experiments.match import TEAM_KINDS
+
+    if not 1 <= matches <= 1000:
+        _fail(f"--matches must be 1..1000, got {matches}")
+    for option, name in (("--team-a", team_a), ("--team-b", team_b)):
+        if name not in TEAM_KINDS:
+            _fail(f"{option}: unknown team {name!r} (known: {', '.join(TEAM_KINDS)})")
+    if not (math.isfinite(half_s) and 1.0 <= half_s <= 3600):
+        _fail(f"--half-s must be in [1, 3600], got {half_s}")
+    if not 1 <= jobs <= 16:
+        _fail(f"--jobs must be 1..16, got {jobs}")
+    if out.exists() and not out.is_dir():
+        _fail(f"--out {out} exists and is not a folder")
+    from robotstadium.experiments.tournament import TournamentConfig, pairing, run_tournament
+
+    cfg = TournamentConfig(matches=matches, team_a=team_a, team_b=team_b, half_s=half_s, jobs=jobs, seed=seed, out_dir=out)
+
+    def on_result(k: int, summary: dict) -> None:
+        cyan, magenta = pairing(cfg, k)
+        typer.echo(f"match {k} (seed {seed + k}): {cyan} {summary['score'][0]} : {summary['score'][1]} {magenta}", err=True)
+
+    try:
+        result = run_tournament(cfg, on_result, resume=resume)
+    except KeyboardInterrupt:
+        typer.echo(f"interrupted: the finished matches are stored in {out} (use --resume)", err=True)
+        raise typer.Exit(130)
+    for side in ("a", "b"):
+        r = result["table"][side]
+        typer.echo(f"{side.upper()} {r['team']:6s} played {r['played']}  won {r['wins']}  drawn {r['draws']}  "
+                   f"lost {r['losses']}  goals {r['goals_for']}:{r['goals_against']}")
+    typer.echo(f"goal difference A - B per match: {result['goal_difference_a_minus_b_mean']} "
+               f"(95 % interval {result['goal_difference_a_minus_b_ci95']}); results in {out}")
+    if json_out:
+        typer.echo(json.dumps(result))
+
+
+def register(app: typer.Typer) -> None:
+    app.command()(tournament)
