@@ -59,6 +59,8 @@ def _scene(rng: np.random.Generator, cfg: RobotBenchConfig):
             clear = all(math.hypot(ox - p.x_m, oy - p.y_m) > 0.35 for p in places)
             if clear and abs(ox) < 3.5 and abs(oy) < 2.5:
                 break
+        else:  # a crowded draw: anywhere on the carpet
+            ox, oy = rng.uniform(-3.3, 3.3), rng.uniform(-2.3, 2.3)
         places.append(Placement(float(ox), float(oy), float(rng.uniform(-math.pi, math.pi))))
     return places, float(yaw), float(pitch)
 
