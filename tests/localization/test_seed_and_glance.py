@@ -45,3 +45,16 @@ def test_an_uncertain_pose_glances_at_the_nearest_landmark_for_a_while_then_wait
     assert glance.head(1.5, unsure) == head and glance.head(2.1, unsure) is None  # over after 1 s
     assert glance.head(5.5, unsure) is None and glance.head(6.1, unsure) is not None  # one in 5 s
     assert glance.head(6.5, unsure, allowed=False) is None  # the ball came near: back at once
+
+
+def test_non_finite_particles_start_afresh_and_a_non_finite_seed_is_ignored():
+    import numpy as np
+
+    from robotstadium.representations import Odometry
+
+    locator = SelfLocator(seed=4, initial_pose=RobotPose(0.5, 0.5, 0.0, 0.05, 0.05, True))
+    locator.particles[:10] = np.nan
+    locator.seed(RobotPose(float("nan"), 0.0, 0.0, 0.05, 0.05, True))
+    pose = locator.update(Odometry(), ())
+    assert np.isfinite(locator.particles).all() and locator.non_finite_particles_total == 10
+    assert math.isfinite(pose.x_m) and math.dist((pose.x_m, pose.y_m), (0.5, 0.5)) < 0.2

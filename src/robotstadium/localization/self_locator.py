@@ -93,6 +93,7 @@ class SelfLocator:
         #: the latest sighting of each landmark (keyed by its position), for injection
         self._memory: dict[tuple[float, float], tuple[float, Odometry, LandmarkSighting]] = {}
         self.injected_total = 0
+        self.non_finite_particles_total = 0
         self.reset(initial_pose)
 
     # --- state ------------------------------------------------------------------------------
@@ -124,6 +125,8 @@ class SelfLocator:
         weighted, move round it. A filter that drifted while the head tracked the ball comes back
         at once instead of waiting for the landmarks' slow pull."""
         cfg = self.config
+        if not all(math.isfinite(v) for v in (pose.x_m, pose.y_m, pose.theta_rad)):
+            return
         share = cfg.seed_share if share is None else share
         n = self.particles.shape[0]
         k = max(1, min(n, int(round(share * n))))
@@ -197,6 +200,14 @@ class SelfLocator:
     def _keep_on_carpet(self) -> None:
         """A robot is never off the carpet: particles pushed there (drift, a wild injection) stop at its edge."""
         hx, hy = self.field.carpet_length_m / 2, self.field.carpet_width_m / 2
+        bad = ~np.isfinite(self.particles).all(axis=1)
+        if bad.any():
+            # a NaN from upstream (odometry, a fix) would make every later estimate NaN, and the
+            # cluster grid of a NaN cloud asked for 69 GiB in a match: such particles start afresh
+            self.particles[bad] = self._uniform(int(bad.sum()))
+            self.non_finite_particles_total += int(bad.sum())
+        if not np.isfinite(self.weights).all():
+            self.weights = np.full(len(self.weights), 1.0 / len(self.weights))
         np.clip(self.particles[:, 0], -hx, hx, out=self.particles[:, 0])
         np.clip(self.particles[:, 1], -hy, hy, out=self.particles[:, 1])
 
