@@ -16,15 +16,14 @@ from pathlib import Path
 from typing import Callable
 
 import cv2
-import numpy as np
 
 from robotstadium import team_setup
 from robotstadium.experiments.referee import Referee, RefereeConfig
 from robotstadium.gamecontroller.constants import RETURN_HEADER
 from robotstadium.gamecontroller.sender import MatchSetup
-from robotstadium.gamecontroller.constants import GameState
-from robotstadium.gamecontroller.team_message import TEAM_MESSAGE_HEADER, decode_team_message
+from robotstadium.gamecontroller.team_message import TEAM_MESSAGE_HEADER
 from robotstadium.experiments.brains import BrainPool
+from robotstadium.experiments.match_metrics import LocalizationErrors
 from robotstadium.experiments.external_gc import ExternalGameController, ExternalGcConfig, GameControllerLost
 from robotstadium.stadium.simulation import Placement, Simulation, StadiumConfig
 
@@ -97,42 +96,9 @@ class FallCounter:
             self.upright[r] = robot.upright
 
 
-class LocalizationErrors:
-    """Each robot's own pose, as it tells its teammates (twice a second), against the truth, while
-    the game is PLAYING and the robot is in it: how well robots know where they are in play."""
-
-    def __init__(self) -> None:
-        self.errors_m: list[float] = []
-        self.invalid = 0
-        self._truth_at: tuple[float, object] | None = None
-
-    def message(self, sim: Simulation, referee: Referee, robot: int, data: bytes) -> None:
-        if referee.state != GameState.PLAYING or robot in referee.penalties:
-            return
-        try:
-            told = decode_team_message(data)
-        except ValueError:
-            return
-        if not told.pose_valid:
-            self.invalid += 1
-            return
-        if self._truth_at is None or self._truth_at[0] != sim.time_s:
-            self._truth_at = (sim.time_s, sim.truth())
-        me = self._truth_at[1].robots[robot]
-        self.errors_m.append(math.hypot(told.pose_x_m - me.x_m, told.pose_y_m - me.y_m))
-
-    def summary(self) -> dict:
-        e = np.array(self.errors_m)
-        told = len(self.errors_m) + self.invalid
-        return {"localization_error_m_median": round(float(np.median(e)), 3) if e.size else None,
-                "localization_error_m_p95": round(float(np.percentile(e, 95)), 3) if e.size else None,
-                "localization_valid_share": round(len(self.errors_m) / told, 3) if told else None,
-                "localization_samples": told}
-
-
 def route_datagrams(sim: Simulation, referee: Referee, players_per_team: int, counters: dict,
                     forward_return: Callable[[bytes], None] | None = None,
-                    localization: "LocalizationErrors | None" = None) -> None:
+                    localization: LocalizationErrors | None = None) -> None:
     for robot, data in sim.take_sent():
         head = data[:4]
         if head == TEAM_MESSAGE_HEADER:
