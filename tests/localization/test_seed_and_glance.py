@@ -58,3 +58,9 @@ def test_non_finite_particles_start_afresh_and_a_non_finite_seed_is_ignored():
     pose = locator.update(Odometry(), ())
     assert np.isfinite(locator.particles).all() and locator.non_finite_particles_total == 10
     assert math.isfinite(pose.x_m) and math.dist((pose.x_m, pose.y_m), (0.5, 0.5)) < 0.2
+
+
+def test_a_seed_off_the_carpet_is_ignored():
+    locator = SelfLocator(seed=5, initial_pose=RobotPose(0.5, 0.5, 0.0, 0.05, 0.05, True))
+    locator.seed(RobotPose(4.0e6, -2.0e5, 0.3, 0.05, 0.05, True))
+    assert locator.injected_total == 0 and math.dist((locator.pose.x_m, locator.pose.y_m), (0.5, 0.5)) < 0.2

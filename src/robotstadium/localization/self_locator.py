@@ -127,6 +127,8 @@ class SelfLocator:
         cfg = self.config
         if not all(math.isfinite(v) for v in (pose.x_m, pose.y_m, pose.theta_rad)):
             return
+        if not self.field.inside_carpet(pose.x_m, pose.y_m):
+            return  # a degenerate triangulation (posts nearly in line) can land kilometres away
         share = cfg.seed_share if share is None else share
         n = self.particles.shape[0]
         k = max(1, min(n, int(round(share * n))))
@@ -136,6 +138,7 @@ class SelfLocator:
         mean = np.array([pose.x_m, pose.y_m, pose.theta_rad])
         self.particles[worst] = mean + self._rng.normal(0.0, 1.0, (k, 3)) * np.array([sxy, sxy, sth])
         self.particles[worst, 2] = wrap_rad(self.particles[worst, 2])
+        self._keep_on_carpet()
         self.weights = np.full(n, 1.0 / n)
         self.injected_total += k
         self._pose = self._estimated = self._estimate(recluster=True)
