@@ -3,6 +3,8 @@
 - `paper`: the paper's field player alone (Table I): the experiment of `robotstadium run`.
 - `goalkeeper`: the goalkeeper's automaton alone.
 - `team`: the match player, the game-state layer and team roles above both automata.
+- `paper-team`: the match player without roles: the paper's field player under the game-state
+  layer (it obeys the GameController, kicks off, keeps out of set pieces), one like the other.
 """
 
 from __future__ import annotations
@@ -24,14 +26,19 @@ def goalkeeper(context: PlayerContext):
                   field=context.field)
 
 
-def team(context: PlayerContext):
+def team(context: PlayerContext, roles_enabled: bool = True):
     from robotstadium.team_player import TeamPlayer, TeamPlayerConfig
 
     tuning = context.settings.behavior.team
     config = TeamPlayerConfig(team_number=context.team_number, player_number=context.player_number,
                               team_index=context.team_index, players_per_team=context.players_per_team,
-                              start_pose=context.start_pose, walk=tuning.walk, roles=tuning.roles)
+                              start_pose=context.start_pose, walk=tuning.walk, roles=tuning.roles,
+                              roles_enabled=roles_enabled)
     return TeamPlayer(config, context.settings, field=context.field)
 
 
-__all__ = ["paper", "goalkeeper", "team"]
+def paper_team(context: PlayerContext):
+    return team(context, roles_enabled=False)
+
+
+__all__ = ["paper", "goalkeeper", "team", "paper_team"]

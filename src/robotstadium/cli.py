@@ -26,6 +26,7 @@ def _register() -> None:
         "robotstadium.config.commands",
         "robotstadium.replay.commands",
         "robotstadium.tools.env_bench_commands",
+        "robotstadium.experiments.tournament_commands",
     ):
         try:
             mod = __import__(module, fromlist=["register"])

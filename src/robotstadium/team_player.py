@@ -16,16 +16,21 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field, replace
 
+from robotstadium.behavior.avoid import AvoidConfig, avoid
+from robotstadium.behavior.head_glance import GlanceConfig, HeadGlance
 from robotstadium.behavior.inputs import BehaviorInputs
 from robotstadium.behavior.roles import ROLES
+from robotstadium.behavior.set_piece import SetPieceConfig, at_spot, defender_spot, taker_spot
 from robotstadium.behavior.walk_control import WalkControlConfig, walk_velocities
 from robotstadium.field import DEFAULT_FIELD, FieldConfig
+from robotstadium.gamecontroller.constants import ReturnMessage
 from robotstadium.gamecontroller.game_state_layer import GameStateBehavior, GameStateLayerConfig, KickOffPositions
 from robotstadium.gamecontroller.team_message import RoleIntent, TeamMessage, TeamMessageReceiver, encode_team_message
 from robotstadium.gamecontroller.tracker import GameStateTracker, TrackerConfig
 from robotstadium.motion.get_up import motion_for
 from robotstadium.motion.keyframes import MOTIONS_DIR
 from robotstadium.localization.post_triangulator import make_triangulator
+from robotstadium.localization.robot_map import RobotMap
 from robotstadium.player import Player, PlayerConfig
 from robotstadium.player_settings import DEFAULT_PLAYER_SETTINGS, PlayerSettings
 from robotstadium.representations import HeadRequest, MotionRequest, RobotPose, SensorFrame
@@ -61,6 +66,18 @@ class TeamPlayerConfig:
     heading_deadband_rad: float = math.radians(10.0)  # walking to a spot, smaller errors are left alone
     spot_std_xy_m: float = 0.10  # how well the referee's hand puts a robot on its spot
     spot_std_theta_rad: float = 0.15
+    set_piece: SetPieceConfig = field(default_factory=SetPieceConfig)
+    avoid: AvoidConfig = field(default_factory=AvoidConfig)
+    #: within this of the ball the striker contests it: other robots near it are not avoided
+    contest_ball_within_m: float = 0.5
+    #: the supporter's spot moves this far sideways off a robot standing on it
+    support_clearance_m: float = 0.5
+    glance: GlanceConfig = field(default_factory=GlanceConfig)
+    #: False: the paper's field player on every robot (no goalkeeper, no striker/supporter split),
+    #: under the same game-state layer; the team a tournament plays the roles against
+    roles_enabled: bool = True
+    #: no glance away while the ball is nearer than this (the striker is about to kick)
+    glance_ball_beyond_m: float = 1.0
 
     @property
     def goalkeeper_number(self) -> int:
@@ -79,7 +96,7 @@ class TeamPlayer(Player):
     def __init__(self, config: TeamPlayerConfig, settings: PlayerSettings = DEFAULT_PLAYER_SETTINGS,
                  field: FieldConfig = DEFAULT_FIELD) -> None:
         self.team_config = config
-        self.is_goalkeeper = config.player_number == config.goalkeeper_number
+        self.is_goalkeeper = config.roles_enabled and config.player_number == config.goalkeeper_number
         super().__init__(PlayerConfig(attack="yellow" if config.team_index == 0 else "blue", settings=settings),
                          field=field)
         c = config
@@ -101,6 +118,11 @@ class TeamPlayer(Player):
         self._last_was_mine = False
         self._last_action: str | None = None
         self._standing_at: tuple[float, float] | None = None
+        self._set_piece_ready = False  # our taker stands at the ball: tell the GameController
+        self.robot_map = RobotMap("cyan" if c.team_index == 0 else "magenta")
+        self.obstacles: tuple = ()
+        self._walk_target: tuple[float, float] | None = None
+        self.glance = HeadGlance(self.field, c.glance)
         if c.start_pose is not None:
             self._put_at(c.start_pose)
 
@@ -121,6 +143,42 @@ class TeamPlayer(Player):
 
     # --- the top layer -------------------------------------------------------------------------
     def decide(self, frame: SensorFrame, inputs: BehaviorInputs) -> MotionRequest:
+        self._walk_target = None
+        request = self._decide(frame, inputs)
+        request = self._around_robots(frame.time_s, inputs, request)
+        return self._glance(frame.time_s, inputs, request)
+
+    def _glance(self, t: float, inputs: BehaviorInputs, request: MotionRequest) -> MotionRequest:
+        """The head to a landmark for a moment when the pose grows uncertain (not near the ball,
+        not while the striker's automaton seeks goals or kicks, only walking or standing)."""
+        decision = self.decision
+        ball = inputs.ball
+        far = not ball.valid or math.hypot(ball.x_m - inputs.pose.x_m, ball.y_m - inputs.pose.y_m) > self.team_config.glance_ball_beyond_m
+        striking = self.goalkeeper is None and self.role == "striker" and decision is not None and decision.action == "play"
+        allowed = (decision is not None and decision.action in ("play", "re_enter", "go_to_kickoff_position")
+                   and request.kind in ("walk", "stand") and far and inputs.motion.fallen == "upright"
+                   and (not striking or self.behavior.state == "E5"))
+        head = self.glance.head(t, inputs.pose, allowed)
+        return request if head is None else replace(request, head=head)
+
+    def _around_robots(self, t: float, inputs: BehaviorInputs, request: MotionRequest) -> MotionRequest:
+        """Every walk bent round the robots we see or are told of (the world model's robots)."""
+        self.robot_map.see(inputs.percepts, inputs.pose)
+        told = {p: (m.pose_x_m, m.pose_y_m, t) for p, m in self.mates.heard_from(t).items() if m.pose_valid}
+        self.obstacles = self.robot_map.obstacles(t, told)
+        if request.kind != "walk":
+            return request
+        target = self._walk_target
+        ball = inputs.ball
+        if target is None and ball.valid:  # the automaton walks to the ball
+            if math.hypot(ball.x_m - inputs.pose.x_m, ball.y_m - inputs.pose.y_m) < self.team_config.contest_ball_within_m:
+                return request
+            target = (ball.x_m, ball.y_m)
+        velocity = (request.vx_mps, request.vy_mps, request.vtheta_radps)
+        bent, blocked = avoid(velocity, inputs.pose, [(o.x_m, o.y_m) for o in self.obstacles], target, self.team_config.avoid)
+        return replace(request, vx_mps=bent[0], vy_mps=bent[1], vtheta_radps=bent[2]) if blocked else request
+
+    def _decide(self, frame: SensorFrame, inputs: BehaviorInputs) -> MotionRequest:
         t = frame.time_s
         self.tracker.feed_many(frame.received, t)
         self.mates.feed_many(frame.received, t)
@@ -152,7 +210,28 @@ class TeamPlayer(Player):
             if decision.action == "re_enter" and self._near(inputs.pose, (target.x_m, target.y_m), 0.3):
                 self.layer.reentry_done(game)
             return self._mine(request)
+        if decision.action == "set_piece_position":
+            return self._mine(self._set_piece(t, inputs, decision))
         return self._mine(self._stand())
+
+    def _set_piece(self, t: float, inputs: BehaviorInputs, decision) -> MotionRequest:
+        """Sub-mode 1: our striker walks behind the ball; their robots near it walk out."""
+        self._set_piece_ready = False
+        ball = team_ball(inputs.ball, self.mates.heard_from(t), t, self.team_config.roles)
+        pose = inputs.pose
+        if not (ball.valid and pose.valid):
+            return self._stand()
+        attack, sp = decision.attack_positive_x, self.team_config.set_piece
+        if decision.own_set_piece:
+            if self.role != "striker":
+                return self._stand()
+            spot = taker_spot((ball.x_m, ball.y_m), attack, self.field, sp)
+            self._set_piece_ready = at_spot((pose.x_m, pose.y_m, pose.theta_rad), spot, sp)
+        else:
+            spot = defender_spot((pose.x_m, pose.y_m), (ball.x_m, ball.y_m), attack, self.field, sp)
+            if spot is None:
+                return self._stand()
+        return self._go_to(pose, spot[:2], spot[2])
 
     def _play(self, t: float, inputs: BehaviorInputs, decision) -> MotionRequest:
         heard = self.mates.heard_from(t)
@@ -170,12 +249,22 @@ class TeamPlayer(Player):
             return self._mine(self._stand())
         own_goal_x = -self.field.half_length_m if decision.attack_positive_x else self.field.half_length_m
         x, y, heading = support_target((ball.x_m, ball.y_m), own_goal_x, self.team_config.roles)
+        x, y = self._clear_of_robots(x, y)
         return self._mine(self._go_to(inputs.pose, (x, y), heading))
+
+    def _clear_of_robots(self, x: float, y: float) -> tuple[float, float]:
+        """A support spot with a robot on it moves sideways, to the side with more field."""
+        clearance = self.team_config.support_clearance_m
+        for o in self.obstacles:
+            if math.hypot(o.x_m - x, o.y_m - y) < clearance:
+                side = 1.0 if o.y_m <= y else -1.0
+                y = max(-self.field.half_width_m + 0.2, min(self.field.half_width_m - 0.2, y + side * clearance))
+        return x, y
 
     def _choose_role(self, t: float, inputs: BehaviorInputs, heard: dict[int, TeamMessage]) -> str:
         c = self.team_config
         others = claims_from_messages(heard, c.goalkeeper_number)
-        if not others:
+        if not others or not c.roles_enabled:
             return "striker"  # nobody heard: the paper's single player
         mine = RoleClaim(c.player_number, self._time_to_ball(t), self.role == "striker", inputs.motion.fallen != "upright")
         return "striker" if choose_striker(others + [mine], c.roles) == c.player_number else "supporter"
@@ -192,6 +281,7 @@ class TeamPlayer(Player):
         c = self.team_config
         if not pose.valid:
             return self._stand()
+        self._walk_target = target_xy
         dx, dy = target_xy[0] - pose.x_m, target_xy[1] - pose.y_m
         cos, sin = math.cos(pose.theta_rad), math.sin(pose.theta_rad)
         rel = (cos * dx + sin * dy, -sin * dx + cos * dy)
@@ -246,7 +336,7 @@ class TeamPlayer(Player):
     def outgoing(self, frame: SensorFrame) -> tuple[bytes, ...]:
         t = frame.time_s
         out = []
-        due = self.tracker.return_packet_due(t)
+        due = self.tracker.return_packet_due(t, self._return_message(t))
         if due is not None:
             out.append(due)
         if t + 1e-9 >= self._next_message_s:
@@ -254,6 +344,16 @@ class TeamPlayer(Player):
             self._sequence = (self._sequence + 1) % 256
             out.append(encode_team_message(self._message(t)))
         return tuple(out)
+
+    def _return_message(self, t: float) -> int:
+        """GOALKEEPER while we keep goal unflagged; READY_TO_EXECUTE while our taker is in place."""
+        game = self.tracker.state(t)
+        if self.is_goalkeeper and game.heard and not game.goalkeeper:
+            return ReturnMessage.GOALKEEPER
+        decision = self.decision
+        if self._set_piece_ready and decision is not None and decision.action == "set_piece_position":
+            return ReturnMessage.READY_TO_EXECUTE
+        return ReturnMessage.ALIVE
 
     def _message(self, t: float) -> TeamMessage:
         pose, ball = self.pose, self.ball

@@ -214,9 +214,14 @@ def match(
     video_fps: float = typer.Option(25.0, "--video-fps", help="frames per second of the video"),
     record: bool = typer.Option(True, "--record/--no-record", help="write replay.rrd (open it with `robotstadium replay`)"),
     viewer: bool = typer.Option(False, "--viewer", help="MuJoCo's interactive viewer beside the simulation (needs a screen)"),
+    gamecontroller: str = typer.Option("builtin", "--gamecontroller",
+                                       help="builtin | external: a real GameController broadcasts and is driven over TCP 8750"),
+    gc_host: str = typer.Option("127.0.0.1", "--gc-host", help="the external GameController's host"),
     json_out: bool = typer.Option(False, "--json"),
 ) -> None:
     """Two teams of three (cyan against magenta), refereed by the simulated GameController."""
+    if gamecontroller not in ("builtin", "external"):
+        _fail(f"--gamecontroller must be builtin or external, got {gamecontroller!r}")
     if half_s is not None and not (math.isfinite(half_s) and 1.0 <= half_s <= 3600):
         _fail(f"--half-s must be in [1, 3600], got {half_s}")
     if players_per_team is not None and not 1 <= players_per_team <= 3:
@@ -229,6 +234,7 @@ def match(
     from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
 
     from robotstadium.config import record as config_record
+    from robotstadium.experiments.external_gc import ExternalGcConfig, GameControllerUnavailable
     from robotstadium.experiments.match import MatchConfig, run_match
     from robotstadium.experiments.match_watch import WatchConfig
     from robotstadium.field import DEFAULT_FIELD
@@ -256,7 +262,8 @@ def match(
                       players_per_team=players_per_team, camera_fps=m.camera_fps, brain_processes=brain_processes,
                       teams=(m.team_a, m.team_b), referee=configuration.referee(),
                       player_settings=configuration.player_settings,
-                      watch=WatchConfig(video_config=video_config, record=record, viewer=viewer))
+                      watch=WatchConfig(video_config=video_config, record=record, viewer=viewer),
+                      gamecontroller=gamecontroller, external=ExternalGcConfig(host=gc_host))
     total = 2 * half_s + 70.0  # two halves, and INITIAL, READY, SET before each
     try:
         with Progress(TextColumn("[bold]match"), BarColumn(), TextColumn("{task.fields[score]}  {task.completed:.0f} s sim"),
@@ -268,6 +275,8 @@ def match(
                     bar.update(task, completed=t, score=f"cyan {score[0]} : {score[1]} magenta")
 
             summary = run_match(cfg, on_tick)
+    except GameControllerUnavailable as exc:
+        _fail(f"--gc-host {gc_host}: {exc}")
     except KeyboardInterrupt:
         typer.echo(f"interrupted: events and score so far are in {out_dir}", err=True)
         raise typer.Exit(EXIT_INTERRUPTED)
@@ -275,6 +284,8 @@ def match(
     (out_dir / "summary.json").write_text(json.dumps(summary, indent=2) + "\n")
     for robot, failure in summary.get("player_errors", {}).items():
         typer.echo(f"robot {robot}'s player failed at {failure['time_s']} s: {failure['error']}", err=True)
+    if summary.get("interrupted"):
+        typer.echo(f"interrupted: {summary['interrupted']}; what was written so far is in {out_dir}", err=True)
     typer.echo(f"{'completed' if summary['completed'] else 'stopped'}: cyan {summary['score'][0]} : "
                f"{summary['score'][1]} magenta after {summary['sim_time_s']} s simulated, rtf {summary['rtf']}; files in {out_dir}")
     if json_out:

@@ -12,13 +12,16 @@ GameController sends are handed to every robot through the simulator.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 from robotstadium import team_setup
 from robotstadium.experiments import ball_rules
+from robotstadium.experiments.fouls import PushingConfig, PushingJudge
 from robotstadium.field import DEFAULT_FIELD, FieldConfig
-from robotstadium.gamecontroller.constants import GameState, Penalty, SecondaryState
+from robotstadium.gamecontroller.codec import PacketDecoder, decode_return_data
+from robotstadium.gamecontroller.constants import GameState, Penalty, ReturnMessage, SecondaryState
 from robotstadium.gamecontroller.sender import MatchSetup, PacketBuilder
+from robotstadium.gamecontroller.set_piece import SetPieceSequence, SetPieceTimings
 
 
 @dataclass(frozen=True)
@@ -35,9 +38,11 @@ class RefereeConfig:
     off_field_after_s: float = 5.0
     off_field_margin_m: float = 0.4
     goal_difference_limit: int = 10
-    touch_distance_m: float = ball_rules.BALL_TOUCH_DISTANCE_M  # a robot this close to the ball touched it
-    set_piece_s: float = 10.0  # how long a throw-in / goal kick / corner is announced
+    pushing: PushingConfig = field(default_factory=PushingConfig)
+    set_piece: SetPieceTimings = field(default_factory=SetPieceTimings)
     players_per_team: int = 3
+    #: as a real GameController does (SPEC 7a): on with an external one, so both agree
+    play_clears_penalties: bool = False
     field: FieldConfig = field(default_factory=lambda: DEFAULT_FIELD)
 
 
@@ -65,17 +70,27 @@ class Referee:
         self.played_s = 0.0  # PLAYING time of the current half
         self.score = [0, 0]
         self.kick_off_team_index = 0
-        self.secondary: tuple[int, int, float] = (SecondaryState.NORMAL, 0, 0.0)  # state, team index, until
+        self.set_piece: SetPieceSequence | None = None  # the throw-in, goal kick or corner under way
         self.penalties: dict[int, tuple[int, float]] = {}  # robot index -> (penalty, until time)
         self._fallen_since: dict[int, float] = {}
         self._up_since: dict[int, float] = {}
         self._off_since: dict[int, float] = {}
-        self._last_touch_team: int | None = None
+        self._last_touch_robot: int | None = None
+        self._last_touch_s: float | None = None
+        self._ball_placed_s = -1.0  # touches before the referee's hand last placed the ball are void
+        self.pushing = PushingJudge(self.team_of, config.pushing)
         self._next_packet_s = 0.0
         self.events: list[RefereeEvent] = []
         self.goals: list[dict] = []
         self.finished = False
+        #: False when a real GameController broadcasts instead (this referee then only commands it)
+        self.broadcast = True
+        self._now_s = 0.0
         self.returns_received = 0
+        self.return_decoder = PacketDecoder(decode_return_data)
+        self.goalkeepers = list(setup.goalkeepers)
+        #: every decision as the automatic-referee command a real GameController takes (SPEC 7a)
+        self.gc_commands: list[str] = []
 
     # --- helpers -------------------------------------------------------------------------------
     def team_of(self, robot: int) -> int:
@@ -89,41 +104,74 @@ class Referee:
     def _event(self, t: float, kind: str, **detail) -> None:
         self.events.append(RefereeEvent(t, kind, detail))
 
+    def _command(self, text: str) -> None:
+        self.gc_commands.append(text)
+
+    @property
+    def _last_touch_team(self) -> int | None:
+        return None if self._last_touch_robot is None else self.team_of(self._last_touch_robot)
+
+    def _place_ball(self, sim, x_m: float, y_m: float) -> None:
+        sim.place_ball(x_m, y_m)
+        self._ball_placed_s = sim.time_s
+        self._last_touch_robot = self._last_touch_s = None
+
     def _enter(self, state: int, t: float) -> None:
+        word = {GameState.READY: "READY", GameState.SET: "SET", GameState.PLAYING: "PLAY", GameState.FINISHED: "FINISH"}
+        if state in word:
+            self._command(f"STATE:{word[state]}")
+        if state == GameState.PLAYING:
+            self.set_piece = None
+            if self.config.play_clears_penalties:
+                for r in list(self.penalties):
+                    self.penalties[r] = (self.penalties[r][0], t)  # released by the next tick
         self.state, self.state_since_s = state, t
         self._event(t, "state", state=GameState(state).name, first_half=self.first_half, score=list(self.score))
 
     # --- one tick ------------------------------------------------------------------------------
     def tick(self, sim) -> None:
-        t = sim.time_s
+        t = self._now_s = sim.time_s
         cfg = self.config
         if self.finished:
             self._send(sim, t)
             return
         if self.state == GameState.INITIAL and t - self.state_since_s >= cfg.initial_s:
+            self._command(f"KICKOFF:{self.setup.team_numbers[self.kick_off_team_index]}")
             self._enter(GameState.READY, t)
         elif self.state == GameState.READY and t - self.state_since_s >= cfg.ready_s:
-            sim.place_ball(0.0, 0.0)
+            self._place_ball(sim, 0.0, 0.0)
             self._enter(GameState.SET, t)
         elif self.state == GameState.SET and t - self.state_since_s >= cfg.set_s:
             self._enter(GameState.PLAYING, t)
         elif self.state in (GameState.READY, GameState.SET):
-            self._watch_robots(sim, t, off_field=False)  # a robot that fell walking in is removed too
+            truth = sim.truth()
+            self._watch_contacts(sim, t, truth)
+            self._watch_robots(sim, t, off_field=False, truth=truth)  # a robot that fell walking in is removed too
         elif self.state == GameState.PLAYING:
             self.played_s += sim.config.control_timestep_s
             truth = sim.truth()  # once a tick: it walks MuJoCo's contact list
+            self._watch_contacts(sim, t, truth)
             self._watch_ball(sim, t, truth)
+            self._step_set_piece(t)
             self._watch_robots(sim, t, truth=truth)
             if self.played_s >= cfg.half_s and not self.finished:
                 self._end_half(sim, t)
         self._release_penalties(sim, t)
         self._send(sim, t)
 
+    def _watch_contacts(self, sim, t: float, truth) -> None:
+        """The last touch and the pushing foul, both from the physics contacts."""
+        touch = truth.ball_last_touch
+        if touch is not None and touch.time_s > self._ball_placed_s and touch.robot not in self.penalties:
+            self._last_touch_robot, self._last_touch_s = touch.robot, touch.time_s
+        for foul in self.pushing.update(truth, ignore=set(self.penalties)):
+            self._event(t, "pushing", pusher=foul.pusher, victim=foul.victim, team=self.team_of(foul.pusher),
+                        pusher_approach_mps=foul.pusher_approach_mps, victim_approach_mps=foul.victim_approach_mps)
+            if foul.pusher not in self.penalties:
+                self._penalise(sim, foul.pusher, t, Penalty.PHYSICAL_CONTACT, "pushing")
+
     def _watch_ball(self, sim, t: float, truth) -> None:
         b = truth.ball
-        for r, robot in enumerate(truth.robots):
-            if r not in self.penalties and math.hypot(robot.x_m - b.x_m, robot.y_m - b.y_m) < self.config.touch_distance_m:
-                self._last_touch_team = self.team_of(r)
         last_attacks = None if self._last_touch_team is None else self.attacks(self._last_touch_team)
         event = ball_rules.ball_out(self.config.field, t, b.x_m, b.y_m, b.z_m, last_attacks)
         if event is None:
@@ -133,23 +181,58 @@ class Referee:
             team = 0 if self.attacks(0) == colour else 1
             self.score[team] += 1
             self.goals.append({"t": round(t, 2), "team": team, "goal": colour,
-                               "touched_last_by_team": self._last_touch_team, "own_goal": self._last_touch_team not in (None, team)})
+                               "touched_last_by_robot": self._last_touch_robot,
+                               "touched_last_by_team": self._last_touch_team,
+                               "last_touch_s": None if self._last_touch_s is None else round(self._last_touch_s, 3),
+                               "last_touch_from": "contacts",
+                               "own_goal": self._last_touch_team not in (None, team)})
             self._event(t, "goal", team=team, score=list(self.score))
+            self._command(f"SCORE:{self.setup.team_numbers[team]}")
+            self.set_piece = None
             self.kick_off_team_index = 1 - team
-            self._last_touch_team = None
             if abs(self.score[0] - self.score[1]) >= self.config.goal_difference_limit:
                 self._finish(t, "goal difference")
                 return
-            sim.place_ball(0.0, 0.0)
+            self._place_ball(sim, 0.0, 0.0)
             self._enter(GameState.READY, t)
             return
-        sim.place_ball(*event.replace_xy_m)
         for_team = 1 - self._last_touch_team if self._last_touch_team is not None else 0
+        self._place_ball(sim, *event.replace_xy_m)
         secondary = {"throw_in": SecondaryState.THROW_IN, "goal_kick": SecondaryState.GOAL_KICK,
                      "corner_kick": SecondaryState.CORNER_KICK}[event.kind]
-        self.secondary = (secondary, for_team, t + self.config.set_piece_s)
+        self.set_piece = SetPieceSequence(secondary, for_team, t, self.config.set_piece)
+        self._command(self.set_piece.command(self.setup.team_numbers[for_team]))
         self._event(t, event.kind, for_team=for_team, x_m=round(event.x_m, 2), y_m=round(event.y_m, 2),
                     placed=[round(v, 2) for v in event.replace_xy_m])
+
+    def _step_set_piece(self, t: float) -> None:
+        """Sub-modes 0 -> 1 -> 2 -> NORMAL with the GameController's timings (SPEC 7a)."""
+        piece = self.set_piece
+        step = piece.due(t) if piece is not None else None
+        if piece is None or step is None:
+            return
+        piece.take(step, t)
+        self._command(piece.command(self.setup.team_numbers[piece.team_index], step))
+        self._event(t, "set_piece", step=step, for_team=piece.team_index, team_was_ready=piece.team_ready)
+        if piece.executed:
+            self.set_piece = None
+
+    def receive_return(self, robot: int, data: bytes) -> None:
+        """A robot's return packet: 3 moves its team's goalkeeper flag, 4 readies its set piece."""
+        packet = self.return_decoder.decode(data)
+        self.returns_received += 1
+        if packet is None:
+            return
+        team = self.team_of(robot)
+        if packet.team != self.setup.team_numbers[team]:
+            return  # a robot speaking for another team: the GameController ignores it too
+        if packet.message == ReturnMessage.GOALKEEPER and self.goalkeepers[team] != packet.player:
+            self.goalkeepers[team] = packet.player
+            self.builder.setup = replace(self.builder.setup, goalkeepers=tuple(self.goalkeepers))
+            self._event(self._now_s, "goalkeeper", team=team, player=packet.player)
+        elif packet.message == ReturnMessage.READY_TO_EXECUTE and self.set_piece is not None \
+                and self.set_piece.team_index == team:
+            self.set_piece.team_says_ready()
 
     def _watch_robots(self, sim, t: float, off_field: bool = True, truth=None) -> None:
         cfg = self.config
@@ -177,8 +260,12 @@ class Referee:
         self._fallen_since.pop(r, None)
         self._off_since.pop(r, None)
         self._sideline(sim, r)
-        self._event(t, "penalty", robot=r, team=self.team_of(r), player=r % self.config.players_per_team + 1,
+        player = r % self.config.players_per_team + 1
+        self._event(t, "penalty", robot=r, team=self.team_of(r), player=player,
                     penalty=Penalty(penalty).name, why=why, seconds=self.config.removal_s)
+        word = {Penalty.PICKUP_OR_INCAPABLE: "INCAPABLE" if "fallen" in why else "PICKUP",
+                Penalty.BALL_MANIPULATION: "BALL_MANIPULATION", Penalty.PHYSICAL_CONTACT: "PHYSICAL_CONTACT"}
+        self._command(f"PENALTY:{self.setup.team_numbers[self.team_of(r)]}:{player}:{word.get(penalty, 'PICKUP')}")
 
     def _sideline(self, sim, r: int) -> None:
         """The referee's hand: the robot stands on the touch line of its own half, facing in, on
@@ -202,7 +289,11 @@ class Referee:
             self.first_half = False
             self.played_s = 0.0
             self.kick_off_team_index = 1
-            sim.place_ball(0.0, 0.0)
+            self.set_piece = None
+            self._command("STATE:FINISH")
+            self._command("STATE:SECOND-HALF")
+            self._command(f"KICKOFF:{self.setup.team_numbers[1]}")
+            self._place_ball(sim, 0.0, 0.0)
             self._enter(GameState.READY, t)
         else:
             self._finish(t, "end of the second half")
@@ -217,21 +308,21 @@ class Referee:
         return int(max(0.0, self.config.half_s - self.played_s))
 
     def packet(self, t: float) -> bytes:
-        sec_state, sec_team, until = self.secondary
-        if t >= until:
-            sec_state, sec_team = SecondaryState.NORMAL, 0
+        piece = self.set_piece
+        sec_state = piece.kind if piece is not None else SecondaryState.NORMAL
+        info = (self.setup.team_numbers[piece.team_index], piece.mode, 0, 0) if piece is not None else (0, 0, 0, 0)
         penalties = {(self.team_of(r), r % self.config.players_per_team + 1): (p, int(max(0, until_p - t)))
                      for r, (p, until_p) in self.penalties.items()}
         return self.builder.build(
             self.state, first_half=self.first_half,
             kick_off_team=self.setup.team_numbers[self.kick_off_team_index],
             secondary_state=sec_state,
-            secondary_state_info=(self.setup.team_numbers[sec_team] if sec_state else 0, 0, 0, 0),
+            secondary_state_info=info,
             secs_remaining=self.secs_remaining(), scores=(self.score[0], self.score[1]), penalties=penalties,
         )
 
     def _send(self, sim, t: float) -> None:
-        if t + 1e-9 < self._next_packet_s:
+        if not self.broadcast or t + 1e-9 < self._next_packet_s:
             return
         self._next_packet_s = t + self.config.packet_interval_s
         data = self.packet(t)

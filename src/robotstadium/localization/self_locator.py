@@ -74,6 +74,8 @@ class SelfLocatorConfig:
     #: from the last estimate. Moving 300 particles 100 times a second was a third of a match's
     #: player time, for increments of a millimetre.
     motion_batch_ticks: int = 5
+    #: share of the particles a triangulated pose (E2) takes over
+    seed_share: float = 0.5
 
 
 DEFAULT_SELF_LOCATOR = SelfLocatorConfig()
@@ -91,6 +93,7 @@ class SelfLocator:
         #: the latest sighting of each landmark (keyed by its position), for injection
         self._memory: dict[tuple[float, float], tuple[float, Odometry, LandmarkSighting]] = {}
         self.injected_total = 0
+        self.non_finite_particles_total = 0
         self.reset(initial_pose)
 
     # --- state ------------------------------------------------------------------------------
@@ -116,6 +119,29 @@ class SelfLocator:
     @property
     def pose(self) -> RobotPose:
         return self._pose
+
+    def seed(self, pose: RobotPose, share: float | None = None) -> None:
+        """A triangulated pose (E2's) put into the cloud: a share of the particles, the worst
+        weighted, move round it. A filter that drifted while the head tracked the ball comes back
+        at once instead of waiting for the landmarks' slow pull."""
+        cfg = self.config
+        if not all(math.isfinite(v) for v in (pose.x_m, pose.y_m, pose.theta_rad)):
+            return
+        if not self.field.inside_carpet(pose.x_m, pose.y_m):
+            return  # a degenerate triangulation (posts nearly in line) can land kilometres away
+        share = cfg.seed_share if share is None else share
+        n = self.particles.shape[0]
+        k = max(1, min(n, int(round(share * n))))
+        sxy = pose.std_xy_m if math.isfinite(pose.std_xy_m) else cfg.inject_xy_std_m
+        sth = pose.std_theta_rad if math.isfinite(pose.std_theta_rad) else cfg.inject_theta_std_rad
+        worst = np.argsort(self.weights)[:k]
+        mean = np.array([pose.x_m, pose.y_m, pose.theta_rad])
+        self.particles[worst] = mean + self._rng.normal(0.0, 1.0, (k, 3)) * np.array([sxy, sxy, sth])
+        self.particles[worst, 2] = wrap_rad(self.particles[worst, 2])
+        self._keep_on_carpet()
+        self.weights = np.full(n, 1.0 / n)
+        self.injected_total += k
+        self._pose = self._estimated = self._estimate(recluster=True)
 
     def _uniform(self, n: int) -> np.ndarray:
         hx, hy = self.field.half_length_m, self.field.half_width_m
@@ -177,6 +203,14 @@ class SelfLocator:
     def _keep_on_carpet(self) -> None:
         """A robot is never off the carpet: particles pushed there (drift, a wild injection) stop at its edge."""
         hx, hy = self.field.carpet_length_m / 2, self.field.carpet_width_m / 2
+        bad = ~np.isfinite(self.particles).all(axis=1)
+        if bad.any():
+            # a NaN from upstream (odometry, a fix) would make every later estimate NaN, and the
+            # cluster grid of a NaN cloud asked for 69 GiB in a match: such particles start afresh
+            self.particles[bad] = self._uniform(int(bad.sum()))
+            self.non_finite_particles_total += int(bad.sum())
+        if not np.isfinite(self.weights).all():
+            self.weights = np.full(len(self.weights), 1.0 / len(self.weights))
         np.clip(self.particles[:, 0], -hx, hx, out=self.particles[:, 0])
         np.clip(self.particles[:, 1], -hy, hy, out=self.particles[:, 1])
 
