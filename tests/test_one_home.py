@@ -3,6 +3,8 @@ touch-line spots from the field, the control period, E2's triangulator."""
 
 from __future__ import annotations
 
+import inspect
+
 import math
 
 import numpy as np
@@ -41,13 +43,17 @@ def test_one_odometry_increment_for_the_behavior_and_the_particle_filter():
 
 def test_one_ball_deceleration_and_one_touch_distance():
     from robotstadium.behavior.goalkeeper_config import GoalkeeperConfig
-    from robotstadium.experiments.ball_rules import BALL_TOUCH_DISTANCE_M
-    from robotstadium.experiments.referee import RefereeConfig
+    from robotstadium.envs import scenario
+    from robotstadium.experiments import episode_rules
     from robotstadium.localization.ball_filter import BallFilterConfig
 
     deceleration = DEFAULT_FIELD.ball.rolling_deceleration_mps2
     assert BallFilterConfig().deceleration_mps2 == GoalkeeperConfig().ball_deceleration_mps2 == deceleration
-    assert RefereeConfig().touch_distance_m == BALL_TOUCH_DISTANCE_M
+    # the match's referee takes the last touch from the physics contacts; the episode's rules and
+    # the learning environments, which judge by distance, share one distance
+    for module in (episode_rules, scenario):
+        assert "ball_rules.BALL_TOUCH_DISTANCE_M" in inspect.getsource(module) or \
+            "BALL_TOUCH_DISTANCE_M" in inspect.getsource(module)
 
 
 def test_touch_line_spots_follow_the_field():

@@ -42,11 +42,11 @@ def test_two_short_matches_are_stored_and_tabled(tmp_path):
     short = RefereeConfig(initial_s=0.5, ready_s=1.0, set_s=0.5)
     out = run_tournament(TournamentConfig(matches=2, half_s=1.0, out_dir=tmp_path, players_per_team=2, referee=short,
                                           camera_fps=5.0))
-    assert out["matches"] == 2 and [r["cyan"] for r in out["results"]] == ["team", "paper"]
+    assert out["matches"] == 2 and [r["cyan"] for r in out["results"]] == ["team", "paper-team"]
     rows = sqlite3.connect(tmp_path / "tournament.sqlite").execute("SELECT match, seed, cyan FROM matches").fetchall()
-    assert rows == [(0, 0, "team"), (1, 1, "paper")]
+    assert rows == [(0, 0, "team"), (1, 1, "paper-team")]
     assert out["table"]["a"]["played"] == out["table"]["b"]["played"] == 2
-    assert json.loads((tmp_path / "match_001" / "summary.json").read_text())["teams"] == ["paper", "team"]
+    assert json.loads((tmp_path / "match_001" / "summary.json").read_text())["teams"] == ["paper-team", "team"]
     assert json.loads((tmp_path / "tournament.json").read_text())["matches"] == 2
 
 

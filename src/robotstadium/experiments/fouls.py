@@ -12,9 +12,10 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Callable
+from typing import TYPE_CHECKING, Callable
 
-from robotstadium.stadium.truth import WorldTruth
+if TYPE_CHECKING:  # a type only: importing the stadium would load mujoco for `config show`
+    from robotstadium.stadium.truth import WorldTruth
 
 
 @dataclass(frozen=True)

@@ -243,6 +243,7 @@ def run_match(cfg: MatchConfig, on_tick: Callable[[float, list[int]], None] | No
         summary["players"] = {"team_a": cfg.teams[0], "team_b": cfg.teams[1]}
         summary["player_errors"] = {str(r): e for r, e in enumerate(player_errors) if e is not None}
         summary["interrupted"] = interrupted
+        summary["teams"] = list(cfg.teams)
         summary["gamecontroller"] = gc.summary() if gc is not None else {"mode": "builtin"}
         summary["wall_time_by_part_s"] = {k: round(v, 1) for k, v in spent.items()}
         if watch.replay_summary is not None:

@@ -11,7 +11,6 @@ GameController sends are handed to every robot through the simulator.
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass, field, replace
 
 from robotstadium import team_setup
