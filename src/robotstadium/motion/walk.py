@@ -38,9 +38,11 @@ class WalkConfig:
     # 9 cm steps (footsteps.StepLimits) every 0.28 s walk 0.31 m/s steady; at 0.36 s 0.24, and
     # 10 cm steps slipped more than they gained (0.25-0.31 m/s, odometry off up to 0.09 m)
     step_duration_s: float = 0.28
-    # Small steps take longer: a short step at 0.28 s would still swing the knee faster than its
-    # motor can (the lift needs its time), so the step time grows to this as the step shrinks.
-    slow_step_duration_s: float = 0.44
+    # Small steps take longer: a short step at 0.28 s swings the knee faster than its motor can
+    # (the lift needs its time), so the step time grows to this as the step shrinks. 0.32 keeps
+    # 0.1 m/s, 0.4 rad/s and 0.04 m/s sideways within the motors' speeds (test_walk.py); 0.44
+    # did too, but its slow last steps cost 0.01 m/s over a 2 m walk.
+    slow_step_duration_s: float = 0.32
     double_support_ratio: float = 0.30  # SPEC 4a: 30 % walked, 15 % fell
     start_hold_s: float = 0.10  # the ZMP waits between the feet while the torso lowers
     start_shift_s: float = 0.25  # the first double support: the CoM moves onto the first support
