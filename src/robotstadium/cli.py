@@ -13,14 +13,14 @@ app = typer.Typer(add_completion=False, no_args_is_help=True, help="A Nao soccer
 
 def _register() -> None:
     # Imported here so that one command's heavy imports do not slow the others.
-    from robotstadium.stadium import commands as stadium_commands
+    from robotstadium.commands import view_commands as stadium_commands
 
     stadium_commands.register(app)
     for module in (
         "robotstadium.tools.motion_commands",
         "robotstadium.perception.commands",
-        "robotstadium.behavior.commands",
-        "robotstadium.gamecontroller.commands",
+        "robotstadium.commands.fsm_commands",
+        "robotstadium.commands.gc_commands",
         "robotstadium.tools.perception_commands",
         "robotstadium.experiments.commands",
         "robotstadium.config.commands",

@@ -8,7 +8,7 @@ import pytest
 import typer
 from typer.testing import CliRunner
 
-from robotstadium.behavior.commands import TABLES, register
+from robotstadium.commands.fsm_commands import TABLES, register
 from robotstadium.behavior.diagram import render
 
 

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import pytest
 
-from robotstadium.behavior.commands import TABLES
+from robotstadium.commands.fsm_commands import TABLES
 from robotstadium.behavior.roles import ROLES, state_colours
 from robotstadium.field import DEFAULT_FIELD
 from robotstadium.representations import RobotPose

@@ -11,7 +11,7 @@ import pytest
 import typer
 from typer.testing import CliRunner
 
-from robotstadium.gamecontroller import commands
+from robotstadium.commands import gc_commands as commands
 from robotstadium.gamecontroller.codec import encode_return_data
 from robotstadium.gamecontroller.constants import GameState
 from robotstadium.gamecontroller.packets import ReturnData

@@ -14,7 +14,7 @@ import time
 import pytest
 from typer.testing import CliRunner
 
-from robotstadium.gamecontroller import commands
+from robotstadium.commands import gc_commands as commands
 from robotstadium.gamecontroller.codec import decode_game_control_data, decode_return_data, encode_game_control_data
 from robotstadium.gamecontroller.constants import GameState, ReturnMessage, SecondaryState, SetPieceMode
 from robotstadium.gamecontroller.json_view import game_control_data_json
