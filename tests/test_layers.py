@@ -3,7 +3,6 @@ line imports it, and commands that render nothing start no OpenGL probe."""
 
 from __future__ import annotations
 
-import ast
 import subprocess
 import sys
 from pathlib import Path
@@ -22,32 +21,22 @@ FORBIDDEN_FOR_PLAYERS = ("robotstadium.stadium", "robotstadium.experiments", "ro
                          "mujoco")
 
 
-def _imports(path: Path) -> set[str]:
-    names: set[str] = set()
-    for node in ast.walk(ast.parse(path.read_text())):
-        if isinstance(node, ast.Import):
-            names.update(alias.name for alias in node.names)
-        elif isinstance(node, ast.ImportFrom) and node.module:
-            names.add(node.module)
-    return names
-
-
 def _player_files() -> list[Path]:
     files = [p for stage in PLAYER_STAGES for p in sorted((PACKAGE / stage).glob("*.py"))]
     return files + [PACKAGE / name for name in PLAYER_MODULES]
 
 
-def test_the_player_stages_never_import_the_stadium_the_experiments_or_the_command_line():
+def test_the_player_stages_never_import_the_stadium_the_experiments_or_the_command_line(module_imports):
     files = _player_files()
     assert len(files) > 60 and all(p.exists() for p in files)
     for path in files:
-        for name in _imports(path):
+        for name in module_imports(path):
             assert not name.startswith(FORBIDDEN_FOR_PLAYERS), f"{path.relative_to(PACKAGE)} imports {name}"
 
 
-def test_only_the_command_modules_use_typer_and_nothing_imports_the_cli():
+def test_only_the_command_modules_use_typer_and_nothing_imports_the_cli(module_imports):
     for path in sorted(PACKAGE.rglob("*.py")):
-        names = _imports(path)
+        names = module_imports(path)
         rel = path.relative_to(PACKAGE)
         if path.name != "cli.py":
             assert "robotstadium.cli" not in names, f"{rel} imports the command line"

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import ast
 import json
 import math
 from pathlib import Path
@@ -16,21 +15,11 @@ from .toy_world import ToyWorld, run
 BEHAVIOR_DIR = Path(behavior_package.__file__).parent
 
 
-def _imports(path: Path) -> set[str]:
-    names: set[str] = set()
-    for node in ast.walk(ast.parse(path.read_text())):
-        if isinstance(node, ast.Import):
-            names.update(alias.name for alias in node.names)
-        elif isinstance(node, ast.ImportFrom) and node.module:
-            names.add(node.module)
-    return names
-
-
-def test_no_behavior_module_imports_the_stadium_or_the_experiments():
+def test_no_behavior_module_imports_the_stadium_or_the_experiments(module_imports):
     files = sorted(BEHAVIOR_DIR.glob("*.py"))
     assert len(files) >= 10
     for path in files:
-        for name in _imports(path):
+        for name in module_imports(path):
             assert not name.startswith(("robotstadium.stadium", "robotstadium.experiments", "robotstadium.tools",
                                         "mujoco")), f"{path.name} imports {name}"
 

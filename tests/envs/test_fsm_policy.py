@@ -1,7 +1,6 @@
 """FsmPolicy: the paper's automaton plays NaoSoccer-v0 through the environment's own spaces,
 its perception running on the observation's image."""
 
-import ast
 from pathlib import Path
 
 import gymnasium as gym
@@ -12,19 +11,9 @@ from robotstadium.envs import fsm_policy, skills_motion
 from robotstadium.envs.fsm_policy import FsmPolicy
 
 
-def _imports(path: Path) -> set[str]:
-    names: set[str] = set()
-    for node in ast.walk(ast.parse(path.read_text())):
-        if isinstance(node, ast.Import):
-            names.update(alias.name for alias in node.names)
-        elif isinstance(node, ast.ImportFrom) and node.module:
-            names.add(node.module)
-    return names
-
-
-def test_the_policy_never_reaches_into_the_stadium():
+def test_the_policy_never_reaches_into_the_stadium(module_imports):
     for module in (fsm_policy, skills_motion):
-        for name in _imports(Path(module.__file__)):
+        for name in module_imports(Path(module.__file__)):
             assert not name.startswith(("robotstadium.stadium", "robotstadium.experiments", "mujoco")), name
 
 
