@@ -18,6 +18,7 @@ def _register() -> None:
     stadium_commands.register(app)
     for module in (
         "robotstadium.tools.motion_commands",
+        "robotstadium.tools.motion_tune_commands",
         "robotstadium.perception.commands",
         "robotstadium.commands.fsm_commands",
         "robotstadium.commands.gc_commands",

@@ -67,8 +67,10 @@ def test_walk_velocities_face_far_targets_and_fine_tune_near_ones():
     c = WalkControlConfig()
     vx, vy, vth = walk_velocities((2.0, 0.0), None, c)
     assert vx == pytest.approx(c.max_vx_mps) and vy == 0.0 and vth == 0.0
-    vx, _, vth = walk_velocities((0.0, 2.0), None, c)  # behind the shoulder: turn first
+    vx, _, vth = walk_velocities((-2.0, 0.1), None, c)  # behind: turn first, as fast as the walk turns
     assert vx == 0.0 and vth == pytest.approx(c.max_vtheta_radps)
+    vx, _, vth = walk_velocities((0.0, 2.0), None, c)  # behind the shoulder: turn first
+    assert vx == 0.0 and vth > 0
     vx, vy, vth = walk_velocities((0.03, -0.02), math.radians(-5.0), c)
     assert vx > 0 and vy < 0 and vth < 0 and abs(vx) < c.max_vx_mps
 

@@ -27,7 +27,8 @@ class RequestLimits:
     @staticmethod
     def from_walk(walk: WalkConfig) -> "RequestLimits":
         step, t = walk.limits, walk.step_duration_s
-        return RequestLimits(step.forward_m / t, step.backward_m / t, step.side_m / (2 * t), step.turn_rad / (2 * t))
+        return RequestLimits(step.forward_m / t, step.backward_m / t, step.side_m / (2 * t),
+                             (step.turn_rad + step.closing_turn_rad) / (2 * t))
 
 
 def _clip(value: float, low: float, high: float) -> float:

@@ -64,7 +64,7 @@ class StepLimits:
     # An opening turn step: 46 deg/s turning in place. 36 deg turned 65 deg/s (no falls), but
     # asked the shared HipYawPitch motor for 1.2 times its 4.16 rad/s.
     turn_rad: float = 0.45
-    closing_turn_rad: float = math.radians(6.0)  # a closing step may toe in this much (heading fixes)
+    closing_turn_rad: float = math.radians(8.0)  # a closing step may toe in this much (heading fixes)
     speed_change_m: float = 0.06  # largest change of sx from one step to the next (no jerky starts)
     stance_width_m: float = 0.10  # between the ankles (the hips are 0.10 m apart)
 

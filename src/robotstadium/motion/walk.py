@@ -61,6 +61,11 @@ class WalkConfig:
     com_iterations: int = 1
     planned_steps: int = 6  # covers the 1.6 s preview at 0.4 s per step
     limits: StepLimits = field(default_factory=StepLimits)
+    # A recovery step from a shoved stance may be longer than a walking step: a standing robot
+    # shoved backwards at 2.5 N*s has its capture point 8 cm behind the ankles, and the walk's
+    # 5 cm backward step left it falling (6 of the 7 standing falls in 40 bench shoves).
+    recovery_limits: StepLimits = field(default_factory=lambda: StepLimits(
+        forward_m=0.10, backward_m=0.09, side_m=0.08, speed_change_m=0.10))
     timeline: TimelineConfig = field(default_factory=TimelineConfig)
     preview: PreviewConfig = field(default_factory=PreviewConfig)
     balance: BalanceConfig = field(default_factory=BalanceConfig)
@@ -249,7 +254,8 @@ class WalkGenerator:
         for i in range(index0, index0 + count):
             support = feet[fs.other_side(swing)]
             wanted = self._wanted(i, swing, support, walk_target)
-            size, _ = fs.limit_step(wanted, swing, cfg.limits, previous_sx)
+            limits = cfg.recovery_limits if self._recovering else cfg.limits
+            size, _ = fs.limit_step(wanted, swing, limits, previous_sx)
             previous_sx = size.sx_m
             land = fs.landing(support, swing, size, cfg.limits)
             # Timed by what is asked, not by what this foot may do: a sideways walk's closing step
