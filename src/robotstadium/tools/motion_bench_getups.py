@@ -38,7 +38,8 @@ class GetUpTrial:
 
 
 def get_up_after_push(sim: Simulation, seed: int, angle_rad: float, walking: bool, before_s: float = 2.0,
-                      limit_s: float = 60.0, get_up_timeout_s: float = DEFAULT_FIELD_PLAYER.get_up_timeout_s) -> GetUpTrial:
+                      limit_s: float = 60.0, get_up_timeout_s: float = DEFAULT_FIELD_PLAYER.get_up_timeout_s,
+                      video=None) -> GetUpTrial:
     frames, engine, request = start_trial(sim, seed, walking)
     dt = sim.config.control_timestep_s
     pushed_s, asked_s, requests, fell, stood_s = None, None, 0, False, None
@@ -49,6 +50,8 @@ def get_up_after_push(sim: Simulation, seed: int, angle_rad: float, walking: boo
             pushed_s = t
         command, status = engine.step(frames[0], request)
         frames = sim.step([command])
+        if video is not None:
+            video.capture(sim)
         lying = status.fallen in ("fallen_front", "fallen_back")
         fell = fell or lying
         if lying and request.kind != "get_up":
@@ -70,12 +73,17 @@ def get_up_after_push(sim: Simulation, seed: int, angle_rad: float, walking: boo
     return GetUpTrial(seed, round(math.degrees(angle_rad), 1), walking, fell, stood_s is not None, requests, took)
 
 
-def bench_getups(seed: int, trials: int, log: Callable[[str], None] = lambda s: None) -> dict:
+def bench_getups(seed: int, trials: int, log: Callable[[str], None] = lambda s: None, video_for=None) -> dict:
+    """video_for(k) -> a Video or None: the first two trials are filmed (a walking and a standing one)."""
     sim = Simulation(StadiumConfig())
     rng = np.random.default_rng([seed, 31])
     results = []
     for k in range(trials):
-        trial = get_up_after_push(sim, seed * 1000 + k, float(rng.uniform(-math.pi, math.pi)), walking=k % 2 == 0)
+        video = video_for(k) if (video_for is not None and k < 2) else None
+        trial = get_up_after_push(sim, seed * 1000 + k, float(rng.uniform(-math.pi, math.pi)), walking=k % 2 == 0,
+                                  video=video)
+        if video is not None:
+            video.close()
         results.append(trial)
         log(f"get-up #{k}: shove at {trial.angle_deg:.0f} deg ({'walking' if trial.walking else 'standing'}): "
             + (f"stood after {trial.time_to_stand_s:.1f} s, {trial.requests} request(s)" if trial.stood_up

@@ -44,7 +44,14 @@ def _push_section(out_dir: Path | None, seed: int, trials: int, log: Callable[[s
 def _getup_section(out_dir: Path | None, seed: int, trials: int, log: Callable[[str], None]) -> dict:
     from robotstadium.tools.motion_bench_getups import bench_getups
 
-    return bench_getups(seed, max(24, trials), log=log)
+    def video_for(k: int):
+        if out_dir is None:
+            return None
+        from robotstadium.tools.motion_bench_video import Video
+
+        return Video(out_dir / f"getup_after_shove_{'walking' if k % 2 == 0 else 'standing'}.mp4", azimuth_deg=120.0)
+
+    return bench_getups(seed, max(24, trials), log=log, video_for=video_for)
 
 
 def _velocity_section(out_dir: Path | None, seed: int, trials: int, log: Callable[[str], None]) -> dict:

@@ -4,14 +4,11 @@ A get-up is judged where it will be used: from the poses shoves leave the robot 
 standing or walking are shoved from seeded directions (as the bench does, other seeds); when the
 get-up reaches the motion being tuned, the whole simulation and motion engine are saved
 (`stadium.snapshot`). Each candidate is then played from every saved start and scored by the
-time it takes:
-
-* a rise (`get_up_front`): from its first keyframe to standing, confirmed by ground truth and by
-  still standing a second later; a failed rise costs `failure_cost_s` (in play another attempt
-  follows, 5-10 s more);
-* a roll (`roll_over_back`): from its first keyframe to the get-up choosing the rise, which it
-  does only when the robot lies face down and not on a flank; a roll that needs another roll
-  costs `retry_cost_s` more.
+time from its first keyframe to standing, confirmed by ground truth and by still standing a
+second later. After the candidate the get-up goes on as in play: a roll is judged by the rise it
+leads to (a roll that leaves the robot on a flank, or in a pose the rise fails from, costs the
+attempts that follow), and a failed rise by the attempts after it; a start that does not stand
+within `limit_s` costs `failure_cost_s`.
 
 The candidates are the motion with each keyframe group's duration scaled (`log` factors), and for
 a roll also each joint angle a keyframe sets moved (20 degrees per unit); CMA-ES (the `cma`
@@ -33,6 +30,7 @@ from robotstadium.stadium.simulation import Simulation, StadiumConfig  # isort: 
 from robotstadium import nao
 from robotstadium.motion.engine import MotionEngine
 from robotstadium.motion.keyframes import KeyframeMotion, KeyframePlayer
+from robotstadium.motion.poses import STAND_POSE_RAD
 from robotstadium.representations import MotionRequest, SensorFrame
 from robotstadium.stadium.snapshot import SimSnapshot, restore, snapshot
 from robotstadium.tools.motion_bench_pushes import shove, start_trial
@@ -43,10 +41,9 @@ SHOVE_N = 40.0  # the get-up bench's shove: it topples a standing or walking rob
 
 @dataclass(frozen=True)
 class TuningConfig:
-    failure_cost_s: float = 15.0
-    retry_cost_s: float = 4.0
-    confirm_s: float = 1.0  # a rise must still stand this long after it ends
-    limit_s: float = 15.0
+    failure_cost_s: float = 25.0
+    confirm_s: float = 1.0  # a get-up must still stand this long after it ends
+    limit_s: float = 20.0
     angle_unit_deg: float = 20.0
     population: int = 8
     sigma: float = 0.3
@@ -103,14 +100,17 @@ def _begin(sim: Simulation, start: TuningStart, motion: KeyframeMotion) -> tuple
     return engine, frames[0]
 
 
-def rise_time_s(sim: Simulation, start: TuningStart, motion: KeyframeMotion, config: TuningConfig) -> float | None:
-    """Seconds from the rise's start to standing (None: it did not stand)."""
+def stand_time_s(sim: Simulation, start: TuningStart, motion: KeyframeMotion, config: TuningConfig) -> float | None:
+    """Seconds from the motion's start to standing (None: not within `limit_s`).
+
+    After the candidate the get-up goes on as in play, choosing its next motions from the files:
+    a roll is judged by the rise it leads to, and a rise that fails costs the attempts after it.
+    Standing is confirmed by ground truth and by still standing `confirm_s` later.
+    """
     engine, frame = _begin(sim, start, motion)
-    attempts = engine.get_up.attempts
-    while frame.time_s < start.frame.time_s + config.limit_s and not engine.get_up.finished \
-            and engine.get_up.attempts == attempts:
+    while frame.time_s < start.frame.time_s + config.limit_s and not engine.get_up.finished:
         frame = sim.step([_quiet(engine.step(frame, start.request)[0])])[0]
-    if not (engine.get_up.succeeded and engine.get_up.attempts == attempts):
+    if not engine.get_up.succeeded:
         return None
     took = frame.time_s - start.frame.time_s
     stand = MotionRequest(request_id=start.request.request_id + 1)
@@ -123,30 +123,10 @@ def rise_time_s(sim: Simulation, start: TuningStart, motion: KeyframeMotion, con
     return took
 
 
-def roll_result(sim: Simulation, start: TuningStart, motion: KeyframeMotion, config: TuningConfig
-                ) -> tuple[float, str] | None:
-    """(seconds until the get-up's next motion, its name), None if none began in time."""
-    engine, frame = _begin(sim, start, motion)
-    attempts = engine.get_up.attempts
-    while frame.time_s < start.frame.time_s + config.limit_s:
-        frame = sim.step([_quiet(engine.step(frame, start.request)[0])])[0]
-        if engine.get_up.attempts > attempts:
-            return frame.time_s - start.frame.time_s, engine.get_up.motion_name
-    return None
-
-
 def score(sim: Simulation, starts: list[TuningStart], motion: KeyframeMotion, config: TuningConfig) -> float:
-    """Mean cost in seconds over the starts (lower is better)."""
-    total = 0.0
-    for start in starts:
-        if motion.name == "roll_over_back":
-            result = roll_result(sim, start, motion, config)
-            total += config.failure_cost_s if result is None else (
-                result[0] + (0.0 if result[1] == "get_up_front" else config.retry_cost_s))
-        else:
-            took = rise_time_s(sim, start, motion, config)
-            total += config.failure_cost_s if took is None else took
-    return total / len(starts)
+    """Mean seconds to standing over the starts, `failure_cost_s` for each that did not stand."""
+    times = [stand_time_s(sim, start, motion, config) for start in starts]
+    return sum(config.failure_cost_s if t is None else t for t in times) / len(starts)
 
 
 def duration_groups(motion: KeyframeMotion) -> list[list[int]]:
@@ -215,16 +195,21 @@ def tune(motion: KeyframeMotion, raw_keyframes: list[dict], starts: list[TuningS
 
 
 def motion_to_dict(motion: KeyframeMotion, description: str) -> dict:
-    """The motion as a data file: every keyframe lists every joint (degrees, 0.1 deg)."""
+    """The motion as a data file, in the files' own form: a keyframe lists the joints it changes
+    (degrees, 0.1 deg), the first one those it changes from the stand pose."""
     keyframes = []
-    for i, k in enumerate(motion.keyframes):
+    previous = STAND_POSE_RAD
+    previous_stiffness = None
+    for k in motion.keyframes:
         entry: dict = {"name": k.name, "duration_s": round(k.duration_s, 3)}
-        if i == 0 or not np.array_equal(k.stiffness, motion.keyframes[i - 1].stiffness):
+        if previous_stiffness is None or not np.array_equal(k.stiffness, previous_stiffness):
             entry["stiffness_joints"] = {n: round(float(s), 3) for n, s in zip(nao.JOINT_NAMES, k.stiffness)}
-        entry["joints_deg"] = {n: _degrees_inside(j, float(a)) for j, (n, a) in enumerate(zip(nao.JOINT_NAMES, k.angles_rad))}
+        entry["joints_deg"] = {n: _degrees_inside(j, float(a)) for j, (n, a) in enumerate(zip(nao.JOINT_NAMES, k.angles_rad))
+                               if abs(a - previous[j]) > 1e-6}
         if k.interpolation != "min_jerk":
             entry["interpolation"] = k.interpolation
         keyframes.append(entry)
+        previous, previous_stiffness = k.angles_rad, k.stiffness
     return {"name": motion.name, "description": description, "base": "stand", "keyframes": keyframes}
 
 
