@@ -45,11 +45,13 @@ class WalkConfig:
     slow_step_duration_s: float = 0.32
     double_support_ratio: float = 0.30  # SPEC 4a: 30 % walked, 15 % fell
     start_hold_s: float = 0.10  # the ZMP waits between the feet while the torso lowers
-    start_shift_s: float = 0.25  # the first double support: the CoM moves onto the first support
+    # the first double support: the CoM moves onto the first support (0.25 s walked 0.248 m/s
+    # over 2 m with the 0.10 s settle below; 0.20 and 0.05 walked 0.252, 0 falls in 20)
+    start_shift_s: float = 0.20
     recovery_shift_s: float = 0.08  # the same for a recovery step out of a shoved stance
     torso_height_m: float = 0.305  # below the stand's 0.326 m so that long steps stay reachable
     torso_pitch_rad: float = math.radians(3.0)
-    settle_s: float = 0.10  # after the terminal shift, before the walk reports done
+    settle_s: float = 0.05  # after the terminal shift, before the walk reports done
     heading_gain: float = 1.0  # step yaw per rad of heading error (the torso turns half of it)
     steer_distance_m: float = 0.4  # beyond this a walk_to walks facing its target
     # Tighter than this, quick steps never arrive: stepping in place rocks the heading +-1.5 deg
