@@ -27,6 +27,7 @@ def _register() -> None:
         "robotstadium.replay.commands",
         "robotstadium.tools.env_bench_commands",
         "robotstadium.experiments.tournament_commands",
+        "robotstadium.experiments.sweep_commands",
     ):
         try:
             mod = __import__(module, fromlist=["register"])

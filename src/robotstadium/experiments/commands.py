@@ -13,6 +13,7 @@ import typer
 
 from robotstadium.config.options import CONFIG_OPTION, SET_OPTION, ConfigFile, Sets, effective, write_config
 from robotstadium.errors import EXIT_INTERRUPTED, fail as _fail, report_bad_input_in
+from robotstadium.experiments.backend_options import ADDRESS_OPTION, BACKEND_OPTION, make_backend
 
 
 def _floats(text: str, count: int, name: str) -> tuple[float, ...]:
@@ -137,6 +138,7 @@ def eval_command(
                                          "software (experiment.player, default paper)"),
     config_file: ConfigFile = CONFIG_OPTION,
     sets: Sets = SET_OPTION,
+    backend_name: str = BACKEND_OPTION, address: Optional[str] = ADDRESS_OPTION,
     json_out: bool = typer.Option(False, "--json"),
 ) -> None:
     """Many seeded episodes in parallel: goal rate, time to goal, falls, transition coverage."""
@@ -161,6 +163,7 @@ def eval_command(
 
     base = configuration.episode(video=False, configuration={"config_hash": config_hash(configuration)})
     check_player_spec(player, "--player", episode_context(base))
+    backend = make_backend(backend_name, jobs, address)
     write_config(out, configuration)
     console = Console(stderr=True)
     collected: dict[int, dict] = {}
@@ -173,7 +176,7 @@ def eval_command(
                 collected[e] = s
                 bar.update(task, completed=len(collected), goals=sum(1 for v in collected.values() if v.get("outcome") == "goal"))
 
-            result = evaluate(episodes, jobs, seed, disturb, out, resume, time_limit, on_result, base)
+            result = evaluate(episodes, jobs, seed, disturb, out, resume, time_limit, on_result, base, backend)
     except KeyboardInterrupt:
         typer.echo(f"interrupted: {len(collected)} finished episodes are stored in {out} (use --resume)", err=True)
         raise typer.Exit(EXIT_INTERRUPTED)

@@ -11,12 +11,12 @@ import math
 import sqlite3
 import time
 from dataclasses import replace
-from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 from pathlib import Path
 from typing import Callable
 
 import numpy as np
 
+from robotstadium.experiments.backends import Backend, EpisodeTask, LocalBackend
 from robotstadium.experiments.episode_config import EpisodeConfig
 
 CSV_FIELDS = ("episode", "seed", "outcome", "scored", "time_to_goal_s", "sim_time_s", "wall_time_s", "falls",
@@ -38,18 +38,6 @@ def episode_config(base_seed: int, episode: int, disturb: bool, time_limit_s: fl
                    push_every_s=DISTURB_PUSH_EVERY_S if disturb else base.push_every_s)
 
 
-def _run_one(args: tuple[int, EpisodeConfig]) -> tuple[int, dict]:
-    from robotstadium.experiments.episode import run_episode
-
-    episode, cfg = args
-    try:
-        return episode, run_episode(cfg)
-    except Exception as exc:  # an episode that crashed is a result too (and says why)
-        return episode, {"outcome": "error", "scored": False, "error": f"{type(exc).__name__}: {exc}", "seed": cfg.seed,
-                         "sim_time_s": None, "wall_time_s": None, "falls": None, "get_ups": None, "ball_moves": None,
-                         "time_to_goal_s": None, "localization_error_m_median": None, "transition_counts": {}, "start": {}}
-
-
 class ResultStore:
     def __init__(self, out_dir: Path) -> None:
         out_dir.mkdir(parents=True, exist_ok=True)
@@ -69,35 +57,39 @@ class ResultStore:
             w = csv.DictWriter(fh, CSV_FIELDS, extrasaction="ignore")
             if new:
                 w.writeheader()
-            row = dict(summary, episode=episode)
-            row["transition_counts"] = json.dumps(summary.get("transition_counts", {}))
-            row["start"] = json.dumps(summary.get("start", {}))
-            w.writerow(row)
+            w.writerow(csv_row(episode, summary))
+
+
+def csv_row(episode: int, summary: dict) -> dict:
+    """An episode's CSV row (CSV_FIELDS; the nested fields as JSON)."""
+    row = dict(summary, episode=episode)
+    row["transition_counts"] = json.dumps(summary.get("transition_counts", {}))
+    row["start"] = json.dumps(summary.get("start", {}))
+    return row
 
 
 def evaluate(episodes: int, jobs: int, seed: int, disturb: bool, out_dir: Path, resume: bool, time_limit_s: float,
-             on_result: Callable[[int, dict], None] | None = None, base: EpisodeConfig | None = None) -> dict:
-    """`base` carries what every episode shares beyond the seed: the player and its settings."""
+             on_result: Callable[[int, dict], None] | None = None, base: EpisodeConfig | None = None,
+             backend: Backend | None = None) -> dict:
+    """`base` carries what every episode shares beyond the seed: the player and its settings;
+    `backend` runs the episodes (default: a local pool of `jobs` processes)."""
     wall0 = time.perf_counter()
     store = ResultStore(out_dir)
     results = store.done() if resume else {}
     if not resume and results == {} and store.csv_path.exists():
         store.csv_path.unlink()
-    todo = [(e, episode_config(seed, e, disturb, time_limit_s, base)) for e in range(episodes) if e not in results]
+    todo = [EpisodeTask(e, episode_config(seed, e, disturb, time_limit_s, base)) for e in range(episodes) if e not in results]
     for e, s in results.items():
         if on_result:
             on_result(e, s)
     if todo:
-        with ProcessPoolExecutor(max_workers=jobs) as pool:
-            pending = {pool.submit(_run_one, item) for item in todo}
-            while pending:
-                finished, pending = wait(pending, return_when=FIRST_COMPLETED)
-                for fut in finished:
-                    e, summary = fut.result()
-                    store.add(e, summary)
-                    results[e] = summary
-                    if on_result:
-                        on_result(e, summary)
+        def done(e: int, summary: dict) -> None:
+            store.add(e, summary)
+            results[e] = summary
+            if on_result:
+                on_result(e, summary)
+
+        (backend or LocalBackend(jobs)).run(todo, done)
     wall = time.perf_counter() - wall0
     return aggregate([results[e] for e in sorted(results) if e < episodes], wall)
 

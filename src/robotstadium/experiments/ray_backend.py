@@ -1,0 +1,111 @@
+"""Episodes as Ray tasks: a local Ray runtime, or a cluster joined at `--address` (extra `[cluster]`).
+
+Each task is given its EpisodeTask only (backends.py); Ray's worker processes import robotstadium
+themselves, so every node needs the same robotstadium installed. A task is never retried: a
+worker that dies (killed, out of memory, its node lost) loses its episode, which comes back as
+`error` with Ray's reason, and the others go on.
+"""
+
+from __future__ import annotations
+
+import logging
+import os
+import socket
+import sys
+from typing import Hashable, Iterable
+
+from robotstadium.errors import BadInput
+from robotstadium.experiments.backends import EpisodeTask, OnDone, error_summary, run_task
+
+#: how long a cluster's address may take to answer before the command gives up (bad input)
+CONNECT_TIMEOUT_S = 10.0
+
+
+#: the local runtime's shared-memory object store: tasks and results are small summaries
+LOCAL_OBJECT_STORE_BYTES = 200 * 2**20
+
+
+def _ray(loopback: bool = False):
+    os.environ.setdefault("RAY_USAGE_STATS_ENABLED", "0")  # no usage report leaves the machine
+    if loopback and "ray" not in sys.modules:
+        # a runtime of this machine's own listens on 127.0.0.1 (Ray would take the outward address)
+        os.environ.setdefault("RAY_ENABLE_WINDOWS_OR_OSX_CLUSTER", "0")
+    try:
+        import ray
+    except ModuleNotFoundError:
+        raise BadInput("--backend ray: Ray is not installed (pip install 'robotstadium[cluster]')") from None
+    return ray
+
+
+def check_address(address: str) -> None:
+    """A cluster's address must answer on TCP before Ray is asked to join it (Ray itself would
+    retry for minutes): HOST:PORT, or ray://HOST:PORT for Ray Client, or `auto`."""
+    if address == "auto":
+        return
+    text = address.removeprefix("ray://")
+    host, sep, port = text.rpartition(":")
+    if not sep or not host or not port.isdigit() or not 0 < int(port) < 65536:
+        raise BadInput(f"--address must be HOST:PORT (the head's GCS port, e.g. 10.0.0.5:6379), "
+                       f"ray://HOST:PORT or auto, got {address!r}")
+    try:
+        with socket.create_connection((host.strip("[]"), int(port)), timeout=CONNECT_TIMEOUT_S):
+            pass
+    except OSError as exc:
+        raise BadInput(f"--address {address}: no Ray cluster answers there ({exc.strerror or exc})") from None
+
+
+class RayBackend:
+    """Without an address: a Ray runtime on this machine with `jobs` CPUs, stopped afterwards.
+    With one: the cluster's, and as many episodes in flight as it has CPUs (at least `jobs`)."""
+
+    def __init__(self, jobs: int, address: str | None = None) -> None:
+        self.jobs = jobs
+        self.address = address
+        _ray(loopback=address is None)  # Ray missing is bad input, found before anything runs
+        if address is not None:
+            check_address(address)
+
+    def _connect(self):
+        ray = _ray()
+        options = dict(logging_level=logging.WARNING, log_to_driver=False, ignore_reinit_error=True)
+        if self.address is None:
+            ray.init(num_cpus=self.jobs, include_dashboard=False, object_store_memory=LOCAL_OBJECT_STORE_BYTES,
+                     **options)
+            return ray, self.jobs
+        try:
+            ray.init(address=self.address, **options)
+        except (ConnectionError, RuntimeError) as exc:
+            raise BadInput(f"--address {self.address}: cannot join the Ray cluster there ({exc})") from None
+        return ray, max(self.jobs, int(ray.cluster_resources().get("CPU", self.jobs)))
+
+    def run(self, tasks: Iterable[EpisodeTask], on_done: OnDone) -> None:
+        ray, window = self._connect()
+        remote = ray.remote(num_cpus=1, max_retries=0)(run_task)
+        todo = iter(tasks)
+        pending: dict = {}
+        try:
+            while True:
+                while len(pending) < window and (task := next(todo, None)) is not None:
+                    pending[remote.remote(task)] = task
+                if not pending:
+                    return
+                ready, _ = ray.wait(list(pending), num_returns=1)
+                for ref in ready:
+                    task = pending.pop(ref)
+                    key, summary = self._result(ray, ref, task)
+                    on_done(key, summary)
+        finally:
+            for ref in pending:
+                ray.cancel(ref, force=True)
+            ray.shutdown()
+
+    @staticmethod
+    def _result(ray, ref, task: EpisodeTask) -> tuple[Hashable, dict]:
+        try:
+            return ray.get(ref)
+        except ray.exceptions.RayError as exc:
+            reason = str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
+            return task.key, error_summary(task.config.seed, f"worker died: {type(exc).__name__}: {reason}")
+
+
+__all__ = ["RayBackend", "check_address", "CONNECT_TIMEOUT_S"]
