@@ -7,6 +7,7 @@ from __future__ import annotations
 import csv
 import json
 import os
+import secrets
 import socket
 import sqlite3
 import subprocess
@@ -35,8 +36,8 @@ def _free_ports(count: int) -> list[int]:
     return ports
 
 
-def cli(*args: str) -> subprocess.CompletedProcess:
-    env = dict(os.environ, **LOOPBACK_ENV)
+def cli(*args: str, env: dict | None = None) -> subprocess.CompletedProcess:
+    env = dict(os.environ, **LOOPBACK_ENV, **(env or {}))
     return subprocess.run([sys.executable, "-c", CLI, *args], capture_output=True, text=True, timeout=600, env=env)
 
 
@@ -51,23 +52,25 @@ def cluster(tmp_path_factory):
     """`ray start --head` on 127.0.0.1 in a temporary folder, two CPUs, no dashboard; every process
     it started is ended afterwards, by its id."""
     temp = tmp_path_factory.mktemp("ray")
-    gcs, client, agent, agent_grpc, metrics, dashboard, runtime_env = _free_ports(7)
+    (temp / "token").write_text(secrets.token_hex(32))
+    # Ray's token authentication, with a token of the test's own (not the user's ~/.ray/auth_token)
+    env = dict(os.environ, **LOOPBACK_ENV, RAY_AUTH_MODE="token", RAY_AUTH_TOKEN_PATH=str(temp / "token"))
+    gcs, agent, agent_grpc, metrics, dashboard, runtime_env = _free_ports(6)
     command = [str(Path(sys.executable).parent / "ray"), "start", "--head", "--block", "--node-ip-address", "127.0.0.1",
-               "--port", str(gcs), "--ray-client-server-port", str(client), "--dashboard-agent-listen-port", str(agent),
+               "--port", str(gcs), "--dashboard-agent-listen-port", str(agent),
                "--dashboard-agent-grpc-port", str(agent_grpc), "--metrics-export-port", str(metrics),
                "--dashboard-port", str(dashboard), "--runtime-env-agent-port", str(runtime_env), "--num-cpus", "2",
                "--object-store-memory", str(200 * 2**20), "--include-dashboard", "false", "--disable-usage-stats",
                "--temp-dir", str(temp)]
     log = open(temp / "ray_start.log", "w")
-    head = subprocess.Popen(command, stdout=log, stderr=subprocess.STDOUT, start_new_session=True,
-                            env=dict(os.environ, **LOOPBACK_ENV))
+    head = subprocess.Popen(command, stdout=log, stderr=subprocess.STDOUT, start_new_session=True, env=env)
     try:
         deadline = time.monotonic() + 120
         while subprocess.run([str(Path(sys.executable).parent / "ray"), "status", "--address", f"127.0.0.1:{gcs}"],
-                             capture_output=True, env=dict(os.environ, **LOOPBACK_ENV)).returncode != 0:
+                             capture_output=True, env=env).returncode != 0:
             assert head.poll() is None and time.monotonic() < deadline, (temp / "ray_start.log").read_text()
             time.sleep(1)
-        yield f"127.0.0.1:{gcs}"
+        yield f"127.0.0.1:{gcs}", {k: env[k] for k in ("RAY_AUTH_MODE", "RAY_AUTH_TOKEN_PATH")}
     finally:
         _end_tree(head)
         log.close()
@@ -99,16 +102,18 @@ def test_ray_plays_the_same_episodes_as_the_local_pool(tmp_path):
 
 
 def test_a_cluster_resumes_a_local_eval_and_a_dead_worker_loses_only_its_episode(tmp_path, cluster):
+    address, auth = cluster
     first = cli("eval", "--episodes", "1", *SHORT, "--out", str(tmp_path / "eval"))
     assert first.returncode == 0, first.stderr
     local_row = rows(tmp_path / "eval")["0"]
-    rest = cli("eval", "--episodes", "2", *SHORT, "--resume", "--backend", "ray", "--address", cluster,
-               "--out", str(tmp_path / "eval"))
+    rest = cli("eval", "--episodes", "2", *SHORT, "--resume", "--backend", "ray", "--address", address,
+               "--out", str(tmp_path / "eval"), env=auth)
     assert rest.returncode == 0, rest.stderr
     done = rows(tmp_path / "eval")
     assert sorted(done) == ["0", "1"] and done["0"] == local_row  # episode 0 was not played again
     sweep = cli("sweep", "--grid", "experiment.attack=yellow,blue", "--episodes", "1", *SHORT, "--player",
-                DYING_PLAYER, "--backend", "ray", "--address", cluster, "--out", str(tmp_path / "sweep"), "--json")
+                DYING_PLAYER, "--backend", "ray", "--address", address, "--out", str(tmp_path / "sweep"), "--json",
+                env=auth)
     assert sweep.returncode == 0, sweep.stderr
     with open(tmp_path / "sweep" / "episodes.csv") as fh:
         by_point = {r["point"]: r for r in csv.DictReader(fh)}

@@ -69,13 +69,18 @@ class RayBackend:
         ray = _ray()
         options = dict(logging_level=logging.WARNING, log_to_driver=False, ignore_reinit_error=True)
         if self.address is None:
-            ray.init(num_cpus=self.jobs, include_dashboard=False, object_store_memory=LOCAL_OBJECT_STORE_BYTES,
+            ray.init(address="local", num_cpus=self.jobs, include_dashboard=False,
+                     object_store_memory=LOCAL_OBJECT_STORE_BYTES,
                      **options)
             return ray, self.jobs
         try:
             ray.init(address=self.address, **options)
-        except (ConnectionError, RuntimeError) as exc:
-            raise BadInput(f"--address {self.address}: cannot join the Ray cluster there ({exc})") from None
+        except (ConnectionError, RuntimeError, ray.exceptions.RayError) as exc:
+            why = str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
+            hint = "" if os.environ.get("RAY_AUTH_MODE") == "token" else (
+                "; a cluster with token authentication (Ray's default for a head on this machine) needs "
+                "RAY_AUTH_MODE=token and its token (`ray get-auth-token` on the head) in RAY_AUTH_TOKEN")
+            raise BadInput(f"--address {self.address}: cannot join the Ray cluster there ({why}){hint}") from None
         return ray, max(self.jobs, int(ray.cluster_resources().get("CPU", self.jobs)))
 
     def run(self, tasks: Iterable[EpisodeTask], on_done: OnDone) -> None:
