@@ -39,14 +39,13 @@ def _ray(loopback: bool = False):
 
 def check_address(address: str) -> None:
     """A cluster's address must answer on TCP before Ray is asked to join it (Ray itself would
-    retry for minutes): HOST:PORT, or ray://HOST:PORT for Ray Client, or `auto`."""
+    retry for minutes): HOST:PORT, or `auto` (the cluster `ray start` last started here)."""
     if address == "auto":
         return
-    text = address.removeprefix("ray://")
-    host, sep, port = text.rpartition(":")
+    host, sep, port = address.rpartition(":")
     if not sep or not host or not port.isdigit() or not 0 < int(port) < 65536:
-        raise BadInput(f"--address must be HOST:PORT (the head's GCS port, e.g. 10.0.0.5:6379), "
-                       f"ray://HOST:PORT or auto, got {address!r}")
+        raise BadInput(f"--address must be HOST:PORT (the head's GCS port, e.g. 10.0.0.5:6379) or auto, "
+                       f"got {address!r}")
     try:
         with socket.create_connection((host.strip("[]"), int(port)), timeout=CONNECT_TIMEOUT_S):
             pass
