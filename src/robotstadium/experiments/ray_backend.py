@@ -19,8 +19,6 @@ from robotstadium.experiments.backends import EpisodeTask, OnDone, error_summary
 
 #: how long a cluster's address may take to answer before the command gives up (bad input)
 CONNECT_TIMEOUT_S = 10.0
-
-
 #: the local runtime's shared-memory object store: tasks and results are small summaries
 LOCAL_OBJECT_STORE_BYTES = 200 * 2**20
 
@@ -69,8 +67,7 @@ class RayBackend:
         options = dict(logging_level=logging.WARNING, log_to_driver=False, ignore_reinit_error=True)
         if self.address is None:
             ray.init(address="local", num_cpus=self.jobs, include_dashboard=False,
-                     object_store_memory=LOCAL_OBJECT_STORE_BYTES,
-                     **options)
+                     object_store_memory=LOCAL_OBJECT_STORE_BYTES, **options)
             return ray, self.jobs
         try:
             ray.init(address=self.address, **options)
