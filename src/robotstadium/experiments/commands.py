@@ -13,7 +13,7 @@ import typer
 
 from robotstadium.config.options import CONFIG_OPTION, SET_OPTION, ConfigFile, Sets, effective, write_config
 from robotstadium.errors import EXIT_INTERRUPTED, fail as _fail, report_bad_input_in
-from robotstadium.experiments.backend_options import ADDRESS_OPTION, BACKEND_OPTION, make_backend
+from robotstadium.experiments.options import ADDRESS_OPTION, BACKEND_OPTION, make_backend
 
 
 def _floats(text: str, count: int, name: str) -> tuple[float, ...]:
@@ -161,9 +161,9 @@ def eval_command(
     from robotstadium.experiments.episode import episode_context
     from robotstadium.experiments.evaluation import evaluate, save_plots
 
+    backend = make_backend(backend_name, jobs, address)
     base = configuration.episode(video=False, configuration={"config_hash": config_hash(configuration)})
     check_player_spec(player, "--player", episode_context(base))
-    backend = make_backend(backend_name, jobs, address)
     write_config(out, configuration)
     console = Console(stderr=True)
     collected: dict[int, dict] = {}

@@ -12,7 +12,7 @@ import typer
 
 from robotstadium.config.options import CONFIG_OPTION, SET_OPTION, ConfigFile, Sets, effective, write_config
 from robotstadium.errors import EXIT_INTERRUPTED, fail, report_bad_input_in
-from robotstadium.experiments.backend_options import ADDRESS_OPTION, BACKEND_OPTION, make_backend
+from robotstadium.experiments.options import ADDRESS_OPTION, BACKEND_OPTION, make_backend
 
 
 def _points(grid: list[str], random: list[str], samples: Optional[int], seed: int):
@@ -90,9 +90,9 @@ def sweep(
     if bounds:  # a range's bounds are checked as given, before the values drawn between them
         point_configurations(bounds, (config_file, sets or (), flags), option)
     configurations = point_configurations(points, (config_file, sets or (), flags), option)
+    backend = make_backend(backend_name, jobs, address)
     for spec in dict.fromkeys(c.experiment.player for c in configurations):
         check_player_spec(spec, "--player", episode_context(configurations[0].episode(video=False)))
-    backend = make_backend(backend_name, jobs, address)
     definition = {"points": [{"point": p.index, "parameters": p.as_dict} for p in points], "episodes": episodes,
                   "config_hash": config_hash(configuration)}
     store = SweepStore(out, definition, resume)
