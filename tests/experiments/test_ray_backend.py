@@ -125,8 +125,18 @@ def test_a_cluster_resumes_a_local_eval_and_a_dead_worker_loses_only_its_episode
     assert "worker died" in json.loads(summary)["error"]
 
 
-def test_an_address_that_does_not_answer_exits_2_naming_it(tmp_path):
-    (port,) = _free_ports(1)
-    res = cli("eval", "--episodes", "1", "--backend", "ray", "--address", f"127.0.0.1:{port}", "--out", str(tmp_path))
-    assert res.returncode == 2 and f"127.0.0.1:{port}" in res.stderr and "Traceback" not in res.stderr
+@pytest.mark.parametrize("listening", [False, True], ids=["nothing there", "a server that is no Ray"])
+def test_an_address_that_does_not_answer_exits_2_naming_it(tmp_path, listening):
+    server = socket.socket()
+    server.bind(("127.0.0.1", 0))
+    port = server.getsockname()[1]
+    if listening:
+        server.listen(4)  # accepts connections and never says a word
+    else:
+        server.close()
+    try:
+        res = cli("eval", "--episodes", "1", "--backend", "ray", "--address", f"127.0.0.1:{port}", "--out", str(tmp_path))
+    finally:
+        server.close()
+    assert res.returncode == 2 and f"--address 127.0.0.1:{port}" in res.stderr and "Traceback" not in res.stderr
     assert not (tmp_path / "episodes.sqlite").exists()

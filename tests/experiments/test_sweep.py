@@ -99,7 +99,7 @@ def test_the_command_refuses_bad_keys_and_types_with_exit_2_before_running(tmp_p
     code = "from robotstadium.cli import main; main()"
     for args, named in ((["--grid", "behavior.field_player.nope=1,2"], "behavior.field_player.nope"),
                         (["--random", "experiment.seed=0.5:2", "--samples", "2"], "experiment.seed"),
-                        (["--grid", "experiment.attack=blue", "--backend", "local", "--address", "1.2.3.4:6379"],
+                        (["--grid", "experiment.attack=blue", "--backend", "local", "--address", "127.0.0.1:6379"],
                          "--address")):
         res = subprocess.run([sys.executable, "-c", code, "sweep", *args, "--out", str(tmp_path / "out")],
                              capture_output=True, text=True, timeout=120)

@@ -148,6 +148,7 @@ def eval_command(
         _fail(f"--jobs must be 1..64, got {jobs}")
     if time_limit is not None and not (math.isfinite(time_limit) and 0 < time_limit <= 3600):
         _fail(f"--time-limit must be in (0, 3600], got {time_limit}")
+    backend = make_backend(backend_name, jobs, address)  # a dead --address exits before anything loads
     from robotstadium.config import config_hash, record
 
     configuration = effective(config_file, sets, {"experiment.seed": seed, "experiment.disturb": disturb or None,
@@ -161,7 +162,6 @@ def eval_command(
     from robotstadium.experiments.episode import episode_context
     from robotstadium.experiments.evaluation import evaluate, save_plots
 
-    backend = make_backend(backend_name, jobs, address)
     base = configuration.episode(video=False, configuration={"config_hash": config_hash(configuration)})
     check_player_spec(player, "--player", episode_context(base))
     write_config(out, configuration)

@@ -12,13 +12,17 @@ import logging
 import os
 import socket
 import sys
+import threading
 from typing import Hashable, Iterable
 
-from robotstadium.errors import BadInput
+from robotstadium.errors import EXIT_BAD_INPUT, BadInput
 from robotstadium.experiments.backends import EpisodeTask, OnDone, error_summary, run_task
 
-#: how long a cluster's address may take to answer before the command gives up (bad input)
-CONNECT_TIMEOUT_S = 10.0
+#: how long a cluster's address may take to answer, and then to let this command join, before
+#: the command gives up (bad input): together well within 30 s
+CONNECT_TIMEOUT_S = 5.0
+JOIN_TIMEOUT_S = 15.0
+RAY_OPTIONS = dict(logging_level=logging.WARNING, log_to_driver=False, ignore_reinit_error=True)
 #: the local runtime's shared-memory object store: tasks and results are small summaries
 LOCAL_OBJECT_STORE_BYTES = 200 * 2**20
 
@@ -33,6 +37,19 @@ def _ray(loopback: bool = False):
     except ModuleNotFoundError:
         raise BadInput("--backend ray: Ray is not installed (pip install 'robotstadium[cluster]')") from None
     return ray
+
+
+def _auth_hint() -> str:
+    return "" if os.environ.get("RAY_AUTH_MODE") == "token" else (
+        "; a cluster with token authentication (Ray's default for a head on this machine) needs "
+        "RAY_AUTH_MODE=token and its token (`ray get-auth-token` on the head) in RAY_AUTH_TOKEN")
+
+
+def _give_up(address: str) -> None:
+    """The watchdog's end of a join that hangs: Ray's wait cannot be interrupted from Python."""
+    print(f"error: --address {address}: something answers there, but no Ray cluster let this command join "
+          f"within {JOIN_TIMEOUT_S:.0f} s{_auth_hint()}", file=sys.stderr, flush=True)
+    os._exit(EXIT_BAD_INPUT)
 
 
 def check_address(address: str) -> None:
@@ -52,32 +69,39 @@ def check_address(address: str) -> None:
 
 
 class RayBackend:
-    """Without an address: a Ray runtime on this machine with `jobs` CPUs, stopped afterwards.
-    With one: the cluster's, and as many episodes in flight as it has CPUs (at least `jobs`)."""
+    """Without an address: a Ray runtime on this machine with `jobs` CPUs, started when the episodes
+    start and stopped afterwards. With one: the cluster's, joined at once (before anything runs),
+    and as many episodes in flight as it has CPUs (at least `jobs`)."""
 
     def __init__(self, jobs: int, address: str | None = None) -> None:
         self.jobs = jobs
         self.address = address
-        _ray(loopback=address is None)  # Ray missing is bad input, found before anything runs
         if address is not None:
-            check_address(address)
+            check_address(address)  # first: it needs no Ray, and a dead address is known at once
+        self.ray = _ray(loopback=address is None)  # Ray missing is bad input, found before anything runs
+        self.cluster_window = self._join() if address is not None else None
 
-    def _connect(self):
-        ray = _ray()
-        options = dict(logging_level=logging.WARNING, log_to_driver=False, ignore_reinit_error=True)
-        if self.address is None:
-            ray.init(address="local", num_cpus=self.jobs, include_dashboard=False,
-                     object_store_memory=LOCAL_OBJECT_STORE_BYTES, **options)
-            return ray, self.jobs
+    def _join(self) -> int:
+        ray = self.ray
+        # Ray waits minutes for a server that accepts connections but is no Ray cluster
+        watchdog = threading.Timer(JOIN_TIMEOUT_S, _give_up, args=(self.address,))
+        watchdog.daemon = True
+        watchdog.start()
         try:
-            ray.init(address=self.address, **options)
+            ray.init(address=self.address, **RAY_OPTIONS)
         except (ConnectionError, RuntimeError, ray.exceptions.RayError) as exc:
             why = str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
-            hint = "" if os.environ.get("RAY_AUTH_MODE") == "token" else (
-                "; a cluster with token authentication (Ray's default for a head on this machine) needs "
-                "RAY_AUTH_MODE=token and its token (`ray get-auth-token` on the head) in RAY_AUTH_TOKEN")
-            raise BadInput(f"--address {self.address}: cannot join the Ray cluster there ({why}){hint}") from None
-        return ray, max(self.jobs, int(ray.cluster_resources().get("CPU", self.jobs)))
+            raise BadInput(f"--address {self.address}: cannot join the Ray cluster there ({why}){_auth_hint()}") from None
+        finally:
+            watchdog.cancel()
+        return max(self.jobs, int(ray.cluster_resources().get("CPU", self.jobs)))
+
+    def _connect(self):
+        if self.cluster_window is not None:
+            return self.ray, self.cluster_window
+        self.ray.init(address="local", num_cpus=self.jobs, include_dashboard=False,
+                      object_store_memory=LOCAL_OBJECT_STORE_BYTES, **RAY_OPTIONS)
+        return self.ray, self.jobs
 
     def run(self, tasks: Iterable[EpisodeTask], on_done: OnDone) -> None:
         ray, window = self._connect()

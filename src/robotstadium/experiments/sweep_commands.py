@@ -73,6 +73,7 @@ def sweep(
         fail(f"--jobs must be 1..64, got {jobs}")
     if time_limit is not None and not (math.isfinite(time_limit) and 0 < time_limit <= 3600):
         fail(f"--time-limit must be in (0, 3600], got {time_limit}")
+    backend = make_backend(backend_name, jobs, address)  # a dead --address exits before anything loads
     from rich.console import Console
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
 
@@ -90,7 +91,6 @@ def sweep(
     if bounds:  # a range's bounds are checked as given, before the values drawn between them
         point_configurations(bounds, (config_file, sets or (), flags), option)
     configurations = point_configurations(points, (config_file, sets or (), flags), option)
-    backend = make_backend(backend_name, jobs, address)
     for spec in dict.fromkeys(c.experiment.player for c in configurations):
         check_player_spec(spec, "--player", episode_context(configurations[0].episode(video=False)))
     definition = {"points": [{"point": p.index, "parameters": p.as_dict} for p in points], "episodes": episodes,
