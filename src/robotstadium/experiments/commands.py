@@ -13,7 +13,7 @@ import typer
 
 from robotstadium.config.options import CONFIG_OPTION, SET_OPTION, ConfigFile, Sets, effective, write_config
 from robotstadium.errors import EXIT_INTERRUPTED, fail as _fail, report_bad_input_in
-from robotstadium.experiments.options import ADDRESS_OPTION, BACKEND_OPTION, make_backend
+from robotstadium.experiments.options import ADDRESS_OPTION, BACKEND_OPTION, episodes_backend
 
 
 def _floats(text: str, count: int, name: str) -> tuple[float, ...]:
@@ -142,13 +142,7 @@ def eval_command(
     json_out: bool = typer.Option(False, "--json"),
 ) -> None:
     """Many seeded episodes in parallel: goal rate, time to goal, falls, transition coverage."""
-    if not 1 <= episodes <= 100_000:
-        _fail(f"--episodes must be 1..100000, got {episodes}")
-    if not 1 <= jobs <= 64:
-        _fail(f"--jobs must be 1..64, got {jobs}")
-    if time_limit is not None and not (math.isfinite(time_limit) and 0 < time_limit <= 3600):
-        _fail(f"--time-limit must be in (0, 3600], got {time_limit}")
-    backend = make_backend(backend_name, jobs, address)  # a dead --address exits before anything loads
+    backend = episodes_backend(episodes, jobs, time_limit, backend_name, address)
     from robotstadium.config import config_hash, record
 
     configuration = effective(config_file, sets, {"experiment.seed": seed, "experiment.disturb": disturb or None,

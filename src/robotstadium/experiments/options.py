@@ -10,8 +10,18 @@ ADDRESS_OPTION = typer.Option(None, "--address", help="with --backend ray: the R
                               "(its GCS port, 6379 by default) or auto")
 
 
-def make_backend(name: str, jobs: int, address: str | None):
-    """The backend the options name (bad input exits 2 before anything runs)."""
-    from robotstadium.experiments.backends import make_backend as make
+def episodes_backend(episodes: int, jobs: int, time_limit_s: float | None, name: str, address: str | None):
+    """Eval's and sweep's bounds checked, and the backend the options name (bad input exits 2
+    before anything runs: a dead --address before the configuration or a player loads)."""
+    import math
 
-    return make(name, jobs, address)
+    from robotstadium.errors import fail
+    from robotstadium.experiments.backends import make_backend
+
+    if not 1 <= episodes <= 100_000:
+        fail(f"--episodes must be 1..100000, got {episodes}")
+    if not 1 <= jobs <= 64:
+        fail(f"--jobs must be 1..64, got {jobs}")
+    if time_limit_s is not None and not (math.isfinite(time_limit_s) and 0 < time_limit_s <= 3600):
+        fail(f"--time-limit must be in (0, 3600], got {time_limit_s}")
+    return make_backend(name, jobs, address)

@@ -4,7 +4,6 @@ configuration keys, on either backend (sweep.py)."""
 from __future__ import annotations
 
 import json
-import math
 from pathlib import Path
 from typing import List, Optional
 
@@ -12,7 +11,7 @@ import typer
 
 from robotstadium.config.options import CONFIG_OPTION, SET_OPTION, ConfigFile, Sets, effective, write_config
 from robotstadium.errors import EXIT_INTERRUPTED, fail, report_bad_input_in
-from robotstadium.experiments.options import ADDRESS_OPTION, BACKEND_OPTION, make_backend
+from robotstadium.experiments.options import ADDRESS_OPTION, BACKEND_OPTION, episodes_backend
 
 
 def _points(grid: list[str], random: list[str], samples: Optional[int], seed: int):
@@ -67,13 +66,7 @@ def sweep(
 ) -> None:
     """The same seeded episodes at every point of a sweep over configuration keys: goal rate (95 %
     interval) and median time to goal per point, as a table, plots and JSON."""
-    if not 1 <= episodes <= 100_000:
-        fail(f"--episodes must be 1..100000, got {episodes}")
-    if not 1 <= jobs <= 64:
-        fail(f"--jobs must be 1..64, got {jobs}")
-    if time_limit is not None and not (math.isfinite(time_limit) and 0 < time_limit <= 3600):
-        fail(f"--time-limit must be in (0, 3600], got {time_limit}")
-    backend = make_backend(backend_name, jobs, address)  # a dead --address exits before anything loads
+    backend = episodes_backend(episodes, jobs, time_limit, backend_name, address)
     from rich.console import Console
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
 
