@@ -1,6 +1,8 @@
 """The project's own players, registered under `robotstadium.players` (pyproject.toml).
 
 - `paper`: the paper's field player alone (Table I): the experiment of `robotstadium run`.
+- `paper-strict`: the same with every switch of behavior.field_player set to the paper's side
+  (field_player_config.PAPER_SETTINGS, laid over the configuration), as far as the model allows.
 - `goalkeeper`: the goalkeeper's automaton alone.
 - `team`: the match player, the game-state layer and team roles above both automata.
 - `paper-team`: the match player without roles: the paper's field player under the game-state
@@ -16,6 +18,18 @@ def paper(context: PlayerContext):
     from robotstadium.player import Player, PlayerConfig
 
     return Player(PlayerConfig(attack=context.attack, role="field_player", settings=context.settings),
+                  field=context.field)
+
+
+def paper_strict(context: PlayerContext):
+    from dataclasses import replace
+
+    from robotstadium.behavior.field_player_config import paper_rules
+    from robotstadium.player import Player, PlayerConfig
+
+    settings = context.settings
+    behavior = replace(settings.behavior, field_player=paper_rules(settings.behavior.field_player))
+    return Player(PlayerConfig(attack=context.attack, role="field_player", settings=replace(settings, behavior=behavior)),
                   field=context.field)
 
 
@@ -41,4 +55,4 @@ def paper_team(context: PlayerContext):
     return team(context, roles_enabled=False)
 
 
-__all__ = ["paper", "goalkeeper", "team", "paper_team"]
+__all__ = ["paper", "paper_strict", "goalkeeper", "team", "paper_team"]

@@ -71,7 +71,7 @@ class Player:
         self.ball_filter = BallFilter(loc.ball_filter)
         self.role_spec = registered_role(config.role)
         self.behavior = self.role_spec.build(settings.role_config(config.role), field,
-                                        make_triangulator(field, lambda: self.pose, loc.triangulation), 0.0)
+                                        make_triangulator(field, self._triangulation_prior, loc.triangulation), 0.0)
         self.motion = MotionEngine(EngineConfig(walk=settings.motion.walk))
         self.status = MotionStatus(motion="stand", done=True)
         self.pose = self.self_locator.pose
@@ -111,6 +111,14 @@ class Player:
             self._seeded_with = located
             self.self_locator.seed(located)
             self.pose = self.self_locator.pose
+
+    def _triangulation_prior(self) -> RobotPose | None:
+        """What picks between two poses that fit the posts equally: the filter's pose, or, when
+        the behavior acts on triangulation alone (pose_source), its own pose carried from E2."""
+        if getattr(getattr(self.behavior, "config", None), "pose_source", "filter") == "filter":
+            return self.pose
+        last = self.behavior.last_situation
+        return last.pose if last is not None else None
 
     def decide(self, frame: SensorFrame, inputs: BehaviorInputs) -> MotionRequest:
         """The role's automaton alone (the paper's single player); a team player puts the game state above it."""

@@ -32,6 +32,7 @@ ENTRY_POINT_GROUP = "robotstadium.players"
 #: source tree whose metadata is not installed
 BUILT_IN: dict[str, str] = {
     "paper": "robotstadium.builtin_players:paper",
+    "paper-strict": "robotstadium.builtin_players:paper_strict",
     "goalkeeper": "robotstadium.builtin_players:goalkeeper",
     "team": "robotstadium.builtin_players:team",
 }

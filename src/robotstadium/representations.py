@@ -219,6 +219,9 @@ class HeadRequest:
     #: for "track": when the image showing the target was taken (CameraImage.time_s); the neck
     #: then corrects from the head angles of that moment, so a repeated stale offset cannot overshoot
     target_image_time_s: float | None = None
+    #: for "sweep": the pitch added on every second pass (+ further down); None: the motion's own
+    #: (30 deg further down, or up where the neck has no room left)
+    sweep_elevation_step_rad: float | None = None
 
 
 @dataclass(frozen=True)

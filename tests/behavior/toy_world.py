@@ -182,7 +182,8 @@ class ToyWorld:
         elif request.kind == "sweep":
             level = (self._sweep_index // len(SWEEP_YAWS)) % 2
             self.head_yaw = SWEEP_YAWS[self._sweep_slot]
-            self.head_pitch = min(request.pitch_rad + level * math.radians(30), math.radians(29.5))
+            step = math.radians(30) if request.sweep_elevation_step_rad is None else request.sweep_elevation_step_rad
+            self.head_pitch = min(max(request.pitch_rad + level * step, math.radians(-38.5)), math.radians(29.5))
             if self.time_s - self._sweep_since >= self.config.sweep_dwell_s:
                 self._sweep_index += 1
                 self._sweep_since = self.time_s

@@ -75,7 +75,7 @@ def test_the_example_player_plays_through_robotstadium_run(tmp_path):
 
 
 @pytest.mark.parametrize("spec, reason", [
-    ("nobody", "registered: paper, goalkeeper, team"),
+    ("nobody", "registered: paper, paper-strict, goalkeeper, team"),
     ("no_such_module_xyz:make", "does not import"),
     ("{raising}:NOT_CALLABLE", "not callable"),
     ("{raising}:missing", "has no 'missing'"),

@@ -56,7 +56,7 @@ class FieldPlayerBehavior(TableBehavior):
         if {"left", "right"} <= set(m.posts):
             posts = (m.posts["left"], m.posts["right"])
             pose, source = self.triangulator(posts, inputs.attack_colour, inputs.motion.odometry), "triangulation"
-        if (pose is None or not pose.valid) and inputs.pose.valid:
+        if (pose is None or not pose.valid) and inputs.pose.valid and self.config.pose_source == "filter":
             pose, source = inputs.pose, "world_model"
         if pose is not None and pose.valid:
             m.located, m.located_source, m.located_odometry = pose, source, inputs.motion.odometry

@@ -11,13 +11,13 @@ import math
 from typing import Callable
 
 from robotstadium.behavior import head, kick_plan
-from robotstadium.behavior.kick_approach import kick_request, step_to_kick, walk
+from robotstadium.behavior.kick_approach import kick_request, paper_walk, step_to_kick, walk
 from robotstadium.behavior.field_player_config import FieldPlayerConfig
 from robotstadium.behavior.field_player_guards import turn_done
 from robotstadium.behavior.geometry import (direction_rad, detour_waypoint, field_to_robot, kick_direction_rad,
                                             post_heading_correction_rad, wrap_rad)
 from robotstadium.behavior.situation import BehaviorMemory, Situation
-from robotstadium.behavior.walk_control import walk_velocities
+from robotstadium.behavior.walk_control import planned_turn_rad, walk_velocities
 from robotstadium.field import FieldConfig
 from robotstadium.representations import HeadRequest, MotionRequest
 
@@ -25,16 +25,42 @@ Action = Callable[[Situation, BehaviorMemory, FieldPlayerConfig, FieldConfig], M
 LEVEL_HEAD = HeadRequest(kind="fixed", yaw_rad=0.0, pitch_rad=0.0)
 
 
+def _images_per_event(c: FieldPlayerConfig) -> int:
+    """How many sweep positions one T1 or T4 stands for: one image, or a whole pass."""
+    return 1 if c.search_events == "per_image" else c.sweep_positions_per_pass
+
+
 def _start_sweep(s: Situation, m: BehaviorMemory, c: FieldPlayerConfig) -> None:
     m.start_phase("sweep", s.time_s)
-    m.sweep_target, m.pass_started_s = c.sweep_positions_per_pass, s.time_s
+    m.sweep_target, m.pass_started_s = _images_per_event(c), s.time_s
+
+
+def _next_image(s: Situation, m: BehaviorMemory, c: FieldPlayerConfig) -> bool:
+    """The sweep goes on with its next position (or pass): no new request. False when a whole
+    pass is over and the search's own step (a turn, a step out) comes first."""
+    pass_over = m.sweep_target % c.sweep_positions_per_pass == 0
+    if c.search_events == "per_image" and not pass_over:
+        m.sweep_target += 1
+        m.pass_started_s = s.time_s
+        return True
+    return False
+
+
+def _continue_sweep(s: Situation, m: BehaviorMemory, c: FieldPlayerConfig) -> None:
+    m.sweep_target += _images_per_event(c)
+    m.pass_started_s = s.time_s
 
 
 def enter(state: str, event: str | None, s: Situation, m: BehaviorMemory, c: FieldPlayerConfig,
           field: FieldConfig) -> None:
     if state not in ("E6", "E7"):
         m.heading_correction_rad = 0.0  # the first post's correction holds for one kick only
-    if state == "E1" and event == "T1" and (m.attempts + 1) % c.goal_search_step_out_every == 0:
+    if state in ("E1", "E3") and event in ("T1", "T4") and _next_image(s, m, c):
+        return
+    if state == "E7":
+        m.plan_ball = None  # after a kick the walk to the ball is a new plan, not a replan
+    if (state == "E1" and event == "T1" and c.goal_search_step_out
+            and (m.attempts + 1) % c.goal_search_step_out_every == 0):
         # Several sweeps and turns without both posts: from where it stands the robot may never
         # see them apart (on the goal line's extension they are one behind the other, seed
         # 100041 swept 9 times). A few steps towards the field's middle give another view.
@@ -43,12 +69,15 @@ def enter(state: str, event: str | None, s: Situation, m: BehaviorMemory, c: Fie
         m.step_out_target = step_out_target(s, c)
         m.posts.clear()  # their bearings were carried for turns in place only
         m.sideless_post = None
+    elif state == "E1" and event == "T1" and not c.goal_search_body_turn:
+        m.attempts += 1
+        _continue_sweep(s, m, c)  # the paper's E1: sweep again, and again
     elif state == "E1" and event == "T1":
         m.attempts += 1
         # Turn towards the post not yet seen: with only the left post the goal extends right.
         sign = -1.0 if set(m.posts) == {"left"} else 1.0
         m.start_phase("turn", s.time_s)
-        m.turn_rad = sign * c.goal_search_turn_rad
+        m.turn_rad = planned_turn_rad(sign * c.goal_search_turn_rad, c.walk)
     elif state == "E1":
         if event in ("T11", "T13"):  # a kick or a get-up has just ended: settle before walking
             m.no_walk_until_s = s.time_s + c.settle_after_motion_s
@@ -63,15 +92,16 @@ def enter(state: str, event: str | None, s: Situation, m: BehaviorMemory, c: Fie
         m.attempts += 1
         if m.attempts % c.ball_passes_before_turn == 0:
             m.start_phase("turn", s.time_s)
-            m.turn_rad = c.ball_search_turn_rad
+            m.turn_rad = planned_turn_rad(c.ball_search_turn_rad, c.walk)
         else:  # the motion's sweep goes on with its next pass, 30 deg lower: no new request
-            m.sweep_target += c.sweep_positions_per_pass
-            m.pass_started_s = s.time_s
+            _continue_sweep(s, m, c)
     elif state == "E3":
         m.attempts = 0
         _start_sweep(s, m, c)
     elif state == "E5":
         m.start_phase("walk", s.time_s)
+        if m.plan_ball is not None and s.ball_field is not None and math.dist(m.plan_ball, s.ball_field) > c.replan_distance_m:
+            m.replans += 1  # found elsewhere than the last plan had it: a new path
         m.plan_ball = s.ball_field
     elif state == "E6":
         m.kick_style, m.kick_side_sign = kick_plan.choose_style(s, c, field)
@@ -85,13 +115,13 @@ def enter(state: str, event: str | None, s: Situation, m: BehaviorMemory, c: Fie
         m.start_phase({"E4": "decide", "E8": "get_up"}[state], s.time_s)
 
 
-def _search(s: Situation, m: BehaviorMemory, c: FieldPlayerConfig, pitch_rad: float,
+def _search(s: Situation, m: BehaviorMemory, c: FieldPlayerConfig, look: HeadRequest,
             turn_head: HeadRequest) -> MotionRequest:
     if m.phase == "turn":
         if not turn_done(s, m, c):
             return MotionRequest("turn", dtheta_rad=m.turn_rad, head=turn_head, request_id=m.request_id)
         _start_sweep(s, m, c)
-    return MotionRequest("stand", head=head.sweep(pitch_rad), request_id=m.request_id)
+    return MotionRequest("stand", head=look, request_id=m.request_id)
 
 
 def step_out_target(s: Situation, c: FieldPlayerConfig) -> tuple[float, float, float]:
@@ -104,7 +134,7 @@ def step_out_target(s: Situation, c: FieldPlayerConfig) -> tuple[float, float, f
     if distance < 1e-6:
         return c.goal_search_step_out_m, 0.0, 0.0
     step = min(c.goal_search_step_out_m, distance)
-    return cx / distance * step, cy / distance * step, math.atan2(cy, cx)
+    return cx / distance * step, cy / distance * step, planned_turn_rad(math.atan2(cy, cx), c.walk)
 
 
 def act_e1(s, m, c, field) -> MotionRequest:
@@ -114,7 +144,7 @@ def act_e1(s, m, c, field) -> MotionRequest:
             return MotionRequest("walk_to", dx_m=dx, dy_m=dy, dtheta_rad=dtheta, head=LEVEL_HEAD,
                                  request_id=m.request_id)
         _start_sweep(s, m, c)
-    return _search(s, m, c, c.goal_sweep_pitch_rad, LEVEL_HEAD)
+    return _search(s, m, c, head.goal_sweep(c), LEVEL_HEAD)
 
 
 def act_e2(s, m, c, field) -> MotionRequest:
@@ -125,7 +155,7 @@ def act_e2(s, m, c, field) -> MotionRequest:
 def act_e3(s, m, c, field) -> MotionRequest:
     # During the turn the bottom camera looks at the feet: the one place the sweeps do not see.
     feet = HeadRequest(kind="fixed", pitch_rad=c.feet_look_pitch_rad, camera="CameraBottom")
-    return _search(s, m, c, c.ball_sweep_pitch_rad, feet)
+    return _search(s, m, c, head.ball_sweep(c), feet)
 
 
 def act_e4(s, m, c, field) -> MotionRequest:
@@ -146,8 +176,7 @@ def act_e5(s, m, c, field) -> MotionRequest:
     if s.ball_rel is None:
         return MotionRequest("stand", head=look, request_id=m.request_id)
     if s.pose is None or s.ball_field is None:  # never localised: straight at the ball
-        vx, vy, vth = walk_velocities(s.ball_rel, None, c.walk)
-        return walk(s, m, vx, vy, vth, look, c.walk)
+        return _walk_at(s, m, c, s.ball_rel, None, look)
     robot = (s.pose.x_m, s.pose.y_m)
     target = _approach_target(robot, m.plan_ball, c, field, s.attack_colour) if m.plan_ball else None
     # Replan when the ball has moved away from the plan, or when the plan's end is reached with
@@ -162,6 +191,12 @@ def act_e5(s, m, c, field) -> MotionRequest:
     if math.hypot(*target_rel) < c.replan_arrived_m and math.hypot(*s.ball_rel) > c.ball_at_feet_m + c.inconsistent_m:
         # At the plan's end with the ball still far: pose and ball disagree; trust the ball.
         target_rel, heading = s.ball_rel, None
+    return _walk_at(s, m, c, target_rel, heading, look)
+
+
+def _walk_at(s, m, c, target_rel, heading: float | None, look: HeadRequest) -> MotionRequest:
+    if c.walk.walk_rule == "paper":
+        return paper_walk(s, m, target_rel, look, c.walk)
     vx, vy, vth = walk_velocities(target_rel, heading, c.walk)
     return walk(s, m, vx, vy, vth, look, c.walk)
 

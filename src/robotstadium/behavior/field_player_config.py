@@ -1,13 +1,16 @@
 """Every threshold of the field player's guards and actions, in one typed configuration.
 
 Values marked *(choice)* are the project's own where the paper is silent (SPEC: keep them in
-configuration, not scattered in code).
+configuration, not scattered in code). Where the project departs from what the paper does, a
+switch names the mechanism and offers both: the paper's setting and ours (the default), so that
+`paper-strict` (builtin_players.py) can play the paper's way and an ablation can measure each.
 """
 
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
+from typing import Literal
 
 from robotstadium import nao
 from robotstadium.field import DEFAULT_FIELD
@@ -26,8 +29,34 @@ class KickSpots:
     side: KickGeometry = field(default_factory=lambda: RIGHT_KICK_GEOMETRY["side"])
 
 
+SearchEvents = Literal["per_image", "per_sweep"]
+BallSearch = Literal["paper", "near_first"]
+PoseSource = Literal["filter", "triangulation"]
+
+
 @dataclass(frozen=True)
 class FieldPlayerConfig:
+    # --- the paper's mechanisms, or ours ---------------------------------------------------
+    #: T1 and T4: "per_image", the paper's (after each image, "a second image must be captured
+    #: by means of a sweep"); "per_sweep" (ours): after a whole pass of the neck, one event each
+    search_events: SearchEvents = "per_sweep"
+    #: E1 turns the body by goal_search_turn_rad after a pass without both posts (ours; the paper
+    #: only sweeps the head, which sees no goal behind the robot: beyond +-143 deg)
+    goal_search_body_turn: bool = True
+    #: E1 walks goal_search_step_out_m towards the centre every goal_search_step_out_every passes
+    #: (ours; the paper has no such step)
+    goal_search_step_out: bool = True
+    #: E3's sweep. "paper": the optical axis 45 deg down (V.B.2), and 30 deg more elevation for
+    #: the next pass (V.A.5), i.e. 15 deg down: the bottom camera (tilted 40 deg) at head pitch 5
+    #: and -25 deg, inside the neck's -38.5..29.5 (the top camera could look 29.5 deg down at most).
+    #: "near_first" (ours): the top camera 15 deg down, then as far down as the neck goes (29.5)
+    ball_search: BallSearch = "near_first"
+    paper_ball_axis_down_rad: float = 45.0 * DEG
+    paper_ball_elevation_step_rad: float = 30.0 * DEG
+    #: what the behavior acts on: "triangulation", the paper's (E2's fix, carried by odometry
+    #: until the next E2), or "filter" (ours: the particle filter over posts and beacons, E2's fix
+    #: seeding it and standing in while it has no pose)
+    pose_source: PoseSource = "filter"
     # --- head sweeps (E1, E3) --------------------------------------------------------------
     #: sweep positions in one pass of the neck (motion.head_control: -120..120 deg in 40 deg steps)
     sweep_positions_per_pass: int = 7
@@ -93,8 +122,9 @@ class FieldPlayerConfig:
     #: T10 also wants the ball seen this recently: a ball carried by odometry alone may have been
     #: taken away (the paper's moved ball), and a kick at its old spot kicks the air
     kick_sighting_within_s: float = 0.5
-    #: off by default: in stadium trials both side kicks after a walk toppled the robot at the end
-    #: of the kick (standing still they did not); the forward kick never did
+    #: the paper has the side kick (V.A.4); off by default (ours): in stadium trials both side
+    #: kicks after a walk toppled the robot at the end of the kick (standing still they did not);
+    #: the forward kick never did
     side_kick_enabled: bool = False
     side_kick_window_rad: float = 20.0 * DEG  # goal direction within 90 +- this: side kick
     fine_position_within_m: float = 0.2  # nearer the stance: walk_to steps from the ball percept
@@ -118,3 +148,28 @@ class FieldPlayerConfig:
 
 
 DEFAULT_FIELD_PLAYER = FieldPlayerConfig()
+
+#: every departure from the paper that a switch undoes: the key under behavior.field_player ->
+#: the paper's value (ours is the default above). The get-up has none: the paper stands up from
+#: the back only, rolling a robot that lies face down, and in this model the get-up from the back
+#: does not stand (motion/get_up.py: the hip pitch stops at -88 deg, the ankle at -68 deg, and a
+#: robot sitting on its pelvis cannot bring its centre of mass over its feet), so every player
+#: rises from the front and rolls a robot lying on its back first.
+PAPER_SETTINGS: dict[str, object] = {
+    "walk.walk_rule": "paper",
+    "walk.turn_rule": "paper_10deg",
+    "ball_search": "paper",
+    "search_events": "per_image",
+    "goal_search_body_turn": False,
+    "goal_search_step_out": False,
+    "pose_source": "triangulation",
+    "side_kick_enabled": True,
+}
+
+
+def paper_rules(config: FieldPlayerConfig, keys: tuple[str, ...] | None = None) -> FieldPlayerConfig:
+    """`config` with the paper's setting of every switch (or of those in `keys`)."""
+    chosen = PAPER_SETTINGS if keys is None else {k: PAPER_SETTINGS[k] for k in keys}
+    top = {k: v for k, v in chosen.items() if not k.startswith("walk.")}
+    walk = {k.removeprefix("walk."): v for k, v in chosen.items() if k.startswith("walk.")}
+    return replace(config, walk=replace(config.walk, **walk), **top)

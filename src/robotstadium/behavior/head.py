@@ -21,8 +21,22 @@ from robotstadium.representations import HeadRequest
 CAMERA_HEIGHT_M = {"CameraTop": 0.50, "CameraBottom": 0.46}
 
 
-def sweep(pitch_rad: float, camera: str = "CameraTop") -> HeadRequest:
-    return HeadRequest(kind="sweep", pitch_rad=pitch_rad, camera=camera)
+def sweep(pitch_rad: float, camera: str = "CameraTop", elevation_step_rad: float | None = None) -> HeadRequest:
+    return HeadRequest(kind="sweep", pitch_rad=pitch_rad, camera=camera, sweep_elevation_step_rad=elevation_step_rad)
+
+
+def ball_sweep(c: FieldPlayerConfig) -> HeadRequest:
+    """E3's sweep: the paper's (45 deg down through the bottom camera, then 30 deg up) or ours."""
+    if c.ball_search == "paper":
+        pitch = c.paper_ball_axis_down_rad - nao.CAMERA_TILT_RAD["CameraBottom"]
+        return sweep(pitch, "CameraBottom", -c.paper_ball_elevation_step_rad)
+    return sweep(c.ball_sweep_pitch_rad)
+
+
+def goal_sweep(c: FieldPlayerConfig) -> HeadRequest:
+    """E1's sweep, level: without body turns pass follows pass, and every pass stays level
+    (the motion would look 30 deg down on every second one, where no post is seen)."""
+    return sweep(c.goal_sweep_pitch_rad, elevation_step_rad=None if c.goal_search_body_turn else 0.0)
 
 
 def look_at(point: Point, camera: str) -> HeadRequest:

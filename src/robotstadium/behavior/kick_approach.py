@@ -16,7 +16,7 @@ from robotstadium.behavior import head, kick_plan
 from robotstadium.behavior.field_player_config import FieldPlayerConfig
 from robotstadium.behavior.geometry import carry_point, detour_waypoint, field_to_robot, kick_direction_rad
 from robotstadium.behavior.situation import BehaviorMemory, Situation
-from robotstadium.behavior.walk_control import WalkControlConfig, walk_velocities
+from robotstadium.behavior.walk_control import WalkControlConfig, paper_leg, planned_turn_rad, walk_velocities
 from robotstadium.field import FieldConfig
 from robotstadium.representations import HeadRequest, MotionRequest
 
@@ -45,11 +45,28 @@ def walk(s: Situation, m: BehaviorMemory, vx: float, vy: float, vtheta: float, l
     return MotionRequest("walk", *command, head=look, request_id=m.request_id)
 
 
+def paper_walk(s: Situation, m: BehaviorMemory, target: tuple[float, float], look: HeadRequest,
+               c: WalkControlConfig) -> MotionRequest:
+    """The paper's gait (walk_rule "paper"): a turn in place to face `target`, or whole steps
+    towards it, each leg walked to its end on odometry; then, standing, the next leg is planned
+    from what the robot sees now ("stop and look again")."""
+    if s.time_s < m.no_walk_until_s:
+        m.paper_leg = None
+        return MotionRequest("stand", head=look, request_id=m.request_id)
+    if m.paper_leg is None or m.paper_leg_request_id != m.request_id or s.motion_finished(m.request_id):
+        # less than half a step from the target and from the ball: stand, and look again after it
+        m.paper_leg = paper_leg(target, c) or paper_leg(s.ball_rel, c) or ("stand", 0.0, 0.0)
+        m.new_request()
+        m.paper_leg_request_id = m.request_id
+    kind, dx, dtheta = m.paper_leg
+    return MotionRequest(kind, dx_m=dx, dtheta_rad=dtheta, head=look, request_id=m.request_id)
+
+
 def fine_step_target(s: Situation, m: BehaviorMemory, c: FieldPlayerConfig, field: FieldConfig) -> tuple[float, float, float]:
     """(dx, dy, dtheta) that puts the ball at the kick spot: after turning by dtheta at (dx, dy)
     the ball, seen from there, sits at the target. Solved in the robot frame of now."""
     want = kick_plan.ball_target(m, c)
-    dtheta = kick_plan.heading_error_rad(s, m, c, field)
+    dtheta = planned_turn_rad(kick_plan.heading_error_rad(s, m, c, field), c.walk)
     cos, sin = math.cos(dtheta), math.sin(dtheta)
     bx, by = s.ball_rel
     return bx - (cos * want[0] - sin * want[1]), by - (sin * want[0] + cos * want[1]), dtheta
@@ -106,6 +123,8 @@ def step_to_kick(s, m, c, field) -> MotionRequest:
                                  c.detour_radius_m)
     goal_point = detour if detour is not None else (stance.x_m, stance.y_m)
     target = field_to_robot(s.pose, *goal_point)
+    if c.walk.walk_rule == "paper":
+        return paper_walk(s, m, target, look, c.walk)
     vx, vy, vth = walk_velocities(target, kick_plan.heading_error_rad(s, m, c, field), c.walk)
     return walk(s, m, vx, vy, vth, look, c.walk)
 

@@ -64,7 +64,11 @@ class BehaviorMemory:
     sent_request_id: int = -1  # the id and kind of the last request sent to the motion
     sent_kind: str = ""
     plan_ball: Point | None = None  # the ball position the current approach is built on
+    #: E5 built a new plan on a ball estimated more than replan_distance_m from the last plan's
+    #: ball: seen to move while walking, or found elsewhere after a search (a kick starts afresh)
     replans: int = 0
+    paper_leg: tuple[str, float, float] | None = None  # the paper's walk: the leg being walked ...
+    paper_leg_request_id: int = -1  # ... under this request id
 
     def new_request(self) -> int:
         self.request_id += 1
@@ -182,8 +186,13 @@ def _note_missed_ball(inputs: BehaviorInputs, memory: BehaviorMemory, percept: B
         memory.ball_missed_since_s = inputs.time_s
 
 
-def _own_pose(inputs: BehaviorInputs, memory: BehaviorMemory) -> RobotPose | None:
-    if inputs.pose.valid:
+def _filter_pose(inputs: BehaviorInputs, config: FieldPlayerConfig) -> RobotPose | None:
+    """The world model's pose, when the behavior acts on it (pose_source "filter") and it has one."""
+    return inputs.pose if inputs.pose.valid and config.pose_source == "filter" else None
+
+
+def _own_pose(inputs: BehaviorInputs, memory: BehaviorMemory, config: FieldPlayerConfig) -> RobotPose | None:
+    if _filter_pose(inputs, config) is not None:
         pose = inputs.pose
     elif memory.located is not None:
         pose = carry_pose(memory.located, memory.located_odometry, inputs.motion.odometry)
@@ -206,7 +215,8 @@ def observe(inputs: BehaviorInputs, memory: BehaviorMemory, state: str, entered_
         memory.ball_seen_s = inputs.time_s
         memory.ball_seen_rel = (percept.x_m, percept.y_m)
         memory.ball_seen_odometry = odometry
-    pose = _own_pose(inputs, memory)
+    pose = _own_pose(inputs, memory, config)
+    filter_pose = _filter_pose(inputs, config)
     estimate = inputs.ball
     carried_age_s = inputs.time_s - memory.ball_seen_s
     if percept is not None:
@@ -214,8 +224,8 @@ def observe(inputs: BehaviorInputs, memory: BehaviorMemory, state: str, entered_
     elif memory.ball_seen_rel is not None and carried_age_s < config.ball_carry_s:
         # A recent sighting moved by odometry beats the estimate seen through the pose's noise.
         ball_rel = carry_point(memory.ball_seen_rel, memory.ball_seen_odometry, odometry)
-    elif estimate.valid and inputs.pose.valid:
-        ball_rel = field_to_robot(inputs.pose, estimate.x_m, estimate.y_m)
+    elif estimate.valid and filter_pose is not None:
+        ball_rel = field_to_robot(filter_pose, estimate.x_m, estimate.y_m)
     elif memory.ball_seen_rel is not None:
         ball_rel = carry_point(memory.ball_seen_rel, memory.ball_seen_odometry, odometry)
     else:
@@ -223,7 +233,7 @@ def observe(inputs: BehaviorInputs, memory: BehaviorMemory, state: str, entered_
     # The filter's field position is only as good as the world model's pose it was made with;
     # without that pose, the ball goes into the field through the behavior's own pose, so that
     # ball and robot are always in one consistent frame.
-    if estimate.valid and inputs.pose.valid:
+    if estimate.valid and filter_pose is not None:
         ball_field: Point | None = (estimate.x_m, estimate.y_m)
     elif pose is not None and ball_rel is not None:
         ball_field = robot_to_field(pose, *ball_rel)

@@ -3,15 +3,27 @@
 Far from the target the robot turns to face it and walks forwards, which is the Nao's fast and
 stable gait; near it the robot walks omnidirectionally and turns to the final heading, which is
 how the paper's position adjustment combines small lateral steps with a turn (V.A.2).
+
+Two switches choose between the paper's rules and ours. `walk_rule`: "paper" plans legs (V.A.1:
+"the desired longitude divided by the step size, and the result is truncated"; it "executes one
+step or more, stopping before walking any more"): turn in place to face the target, walk that
+many whole steps, stop, look again; "closed_loop" (ours) steers velocities every tick. `turn_rule`:
+"paper_10deg" turns in place in multiples of 10 deg, so that at most 5 deg are left (V.A.2);
+"continuous" (ours) turns by any angle.
 """
 
 from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import Literal
 
 from robotstadium.behavior.geometry import Point, wrap_rad
+from robotstadium.motion.footsteps import StepLimits
 from robotstadium.motion.walk_limits import WALK_LIMITS
+
+WalkRule = Literal["paper", "closed_loop"]
+TurnRule = Literal["paper_10deg", "continuous"]
 
 
 @dataclass(frozen=True)
@@ -34,6 +46,15 @@ class WalkControlConfig:
     turn_slowdown: float = 0.5
     accel_mps2: float = 0.3  # requested speeds change at most this fast
     angular_accel_radps2: float = 1.5
+    #: "paper": whole steps, then stop and look again; "closed_loop" (ours): steered every tick,
+    #: so a moved ball changes the path at once and no step is lost to stopping
+    walk_rule: WalkRule = "closed_loop"
+    #: the paper's step size: the walk's full forward step (what the walk grants, not a copy)
+    step_length_m: float = StepLimits().forward_m
+    #: "paper_10deg": turns in place in multiples of paper_turn_step_rad; "continuous" (ours): any
+    #: angle, as the walk turns to within 2 deg on odometry and the kick wants 7 deg
+    turn_rule: TurnRule = "continuous"
+    paper_turn_step_rad: float = math.radians(10.0)  # the paper: "intervals of 10 degrees"
 
 
 def _clip(value: float, low: float, high: float) -> float:
@@ -62,3 +83,28 @@ def walk_velocities(target: Point, final_heading_rad: float | None, config: Walk
     vx = _clip(config.position_gain_per_s * tx, -config.max_back_vx_mps, config.max_vx_mps) * slow
     vy = _clip(config.position_gain_per_s * ty, -config.max_vy_mps, config.max_vy_mps) * slow
     return vx, vy, vtheta
+
+
+def planned_turn_rad(angle_rad: float, config: WalkControlConfig) -> float:
+    """The turn in place the robot makes for a wanted turn: the angle itself, or the paper's
+    nearest multiple of 10 deg (at most 5 deg left over, 0 below 5 deg)."""
+    if config.turn_rule == "continuous":
+        return angle_rad
+    return config.paper_turn_step_rad * round(angle_rad / config.paper_turn_step_rad)
+
+
+def paper_leg(target: Point, config: WalkControlConfig) -> tuple[str, float, float] | None:
+    """The next leg of the paper's walk to `target` (robot frame) as (kind, dx_m, dtheta_rad): a
+    turn in place to face it, else the distance divided by the step size, truncated, in whole
+    steps straight ahead ("one step or more"); None when less than half a step is left."""
+    distance = math.hypot(*target)
+    if distance < config.step_length_m / 2.0:
+        return None
+    bearing = math.atan2(target[1], target[0])
+    turn = planned_turn_rad(bearing, config)
+    if config.turn_rule == "continuous" and abs(bearing) < config.heading_deadband_rad:
+        turn = 0.0
+    if turn != 0.0:
+        return "turn", 0.0, turn
+    steps = max(1, int(distance / config.step_length_m))
+    return "walk_to", steps * config.step_length_m, 0.0

@@ -81,18 +81,21 @@ class HeadController:
         nearest_min = abs(yaw_now_rad - self.positions_rad[0]) <= abs(yaw_now_rad - self.positions_rad[-1])
         self._slot, self._direction = (0, 1) if nearest_min else (len(self.positions_rad) - 1, -1)
 
-    def _sweep_pitch(self, base_pitch_rad: float) -> float:
+    def _sweep_pitch(self, base_pitch_rad: float, step_rad: float | None = None) -> float:
         # Level 0 is the requested elevation, level 1 is 30 deg further down, alternating pass by
         # pass; as far down as the neck goes when that is still a real change of view, else up.
+        # A request may name its own step instead (the paper's ball search looks up by 30 deg).
         if self._level == 0:
             return _clamp_pitch(base_pitch_rad)
+        if step_rad is not None:
+            return _clamp_pitch(base_pitch_rad + step_rad)
         if _PITCH.upper_rad - base_pitch_rad < self.config.min_elevation_change_rad:
             return _clamp_pitch(base_pitch_rad - self.config.elevation_step_rad)
         return _clamp_pitch(base_pitch_rad + self.config.elevation_step_rad)
 
     def _step_sweep(self, frame: SensorFrame, request: HeadRequest, time_s: float) -> None:
         yaw_goal = self.positions_rad[self._slot]
-        pitch_goal = self._sweep_pitch(request.pitch_rad)
+        pitch_goal = self._sweep_pitch(request.pitch_rad, request.sweep_elevation_step_rad)
         self._yaw_rad, self._pitch_rad = yaw_goal, pitch_goal
         error = max(abs(frame.joint("HeadYaw") - yaw_goal), abs(frame.joint("HeadPitch") - pitch_goal))
         if self._arrived_s is None:
@@ -111,7 +114,7 @@ class HeadController:
             self._direction = -self._direction
             self._level = 1 - self._level
         self._yaw_rad = self.positions_rad[self._slot]
-        self._pitch_rad = self._sweep_pitch(request.pitch_rad)
+        self._pitch_rad = self._sweep_pitch(request.pitch_rad, request.sweep_elevation_step_rad)
 
     # --- tracking ----------------------------------------------------------------------------
     def _angles_at(self, time_s: float) -> tuple[float, float]:
