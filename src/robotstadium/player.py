@@ -52,6 +52,9 @@ class PlayerDebug:
     transitions: tuple
     transition_counts: dict
     role: str | None = None  # the registered role whose table the state and the events belong to
+    #: E2's latest triangulated pose (None before the first), for scoring it against the truth
+    triangulation: RobotPose | None = None
+    replans: int | None = None  # the field player's replans (situation.BehaviorMemory.replans)
 
 
 class Player:
@@ -130,8 +133,11 @@ class Player:
 
     @property
     def debug(self) -> PlayerDebug:
+        memory = getattr(self.behavior, "memory", None)
+        fix = memory.located if getattr(memory, "located_source", None) == "triangulation" else None
         return PlayerDebug(self.behavior.state, self.status.motion, self.pose, self.ball, self.percepts,
-                           self.last_image, self.behavior.log, dict(self.behavior.counts), self.role_spec.name)
+                           self.last_image, self.behavior.log, dict(self.behavior.counts), self.role_spec.name,
+                           triangulation=fix, replans=getattr(memory, "replans", None))
 
 
 __all__ = ["Player", "PlayerConfig", "PlayerDebug"]

@@ -31,6 +31,7 @@ BOUNDS: dict[str, dict[str, float]] = {
     "experiment.time_limit_s": {"gt": 0.0, "le": 3600.0},
     "experiment.move_ball_every_s": {"ge": 1.0},
     "experiment.push_every_s": {"ge": 1.0},
+    "experiment.goals": {"ge": 1},
     "match.half_s": {"ge": 1.0, "le": 3600.0},
     "match.players_per_team": {"ge": 1, "le": 3},
     "match.camera_fps": {"ge": 1.0, "le": 30.0},

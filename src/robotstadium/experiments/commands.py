@@ -58,6 +58,15 @@ def _check_viewer(wanted: bool) -> None:
         _fail(str(exc))
 
 
+GOALS_OPTION = typer.Option(None, "--goals", help="play on until N goals (the ball put on a new random spot after "
+                            "each) or the time limit (experiment.goals, default 1)")
+
+
+def _check_goals(goals: int | None) -> None:
+    if goals is not None and goals < 1:
+        _fail(f"--goals must be at least 1, got {goals}")
+
+
 def run(
     seed: Optional[int] = typer.Option(None, "--seed", help="draws robot and ball positions when not given "
                                        "(key experiment.seed, default 0)"),
@@ -68,6 +77,7 @@ def run(
                                                "default 180)"),
     move_ball_every: Optional[float] = typer.Option(None, "--move-ball-every", help="move the ball every S s"),
     push_every: Optional[float] = typer.Option(None, "--push-every", help="shove the robot every S s"),
+    goals: Optional[int] = GOALS_OPTION,
     attack: Optional[str] = typer.Option(None, "--attack", help="yellow|blue: the goal to score in (default yellow)"),
     player: Optional[str] = typer.Option(None, "--player", help="NAME (registered) or MODULE:FACTORY: the robot's "
                                          "software (experiment.player, default paper)"),
@@ -87,6 +97,7 @@ def run(
     from robotstadium.config import record as config_record
     from robotstadium.experiments.episode import episode_context, run_episode, validate
 
+    _check_goals(goals)
     robot_pose = None
     if robot is not None:
         x, y, deg = _floats(robot, 3, "--robot")
@@ -97,7 +108,7 @@ def run(
     configuration = effective(config_file, sets, {
         "experiment.seed": seed, "experiment.start_fallen": start_fallen, "experiment.time_limit_s": time_limit,
         "experiment.move_ball_every_s": move_ball_every, "experiment.push_every_s": push_every,
-        "experiment.attack": attack, "experiment.player": player})
+        "experiment.attack": attack, "experiment.player": player, "experiment.goals": goals})
     cfg = configuration.episode(robot_pose=robot_pose, ball_xy_m=ball_xy, video=not no_video, out_dir=out_dir,
                                 configuration=config_record(configuration), video_config=video_config,
                                 record=record, viewer=viewer)
@@ -117,6 +128,7 @@ def run(
     if summary.get("error"):
         typer.echo(f"the player failed: {summary['error']}", err=True)
     typer.echo(f"{summary['outcome']} after {summary['sim_time_s']} s simulated ({summary['wall_time_s']} s wall); "
+               f"goals {summary['goals']} at {summary['goal_times_s']} s, replans {summary['replans']}; "
                f"falls {summary['falls']}, get-ups {summary['get_ups']}, ball moves {summary['ball_moves']}; "
                f"files in {out_dir}")
     if json_out:
@@ -129,6 +141,9 @@ def eval_command(
     seed: Optional[int] = typer.Option(None, "--seed", help="experiment.seed, default 0"),
     disturb: bool = typer.Option(False, "--disturb", help="a ball move every 20 s and a push every 30 s "
                                  "(experiment.disturb)"),
+    move_ball_every: Optional[float] = typer.Option(None, "--move-ball-every", help="move the ball every S s, "
+                                                    "without shoves (experiment.move_ball_every_s)"),
+    goals: Optional[int] = GOALS_OPTION,
     resume: bool = typer.Option(False, "--resume", help="go on from the episodes already stored in --out"),
     out: Path = typer.Option(Path("runs/eval"), "--out"),
     time_limit: Optional[float] = typer.Option(None, "--time-limit", help="simulated seconds per episode "
@@ -146,10 +161,13 @@ def eval_command(
         _fail(f"--jobs must be 1..64, got {jobs}")
     if time_limit is not None and not (math.isfinite(time_limit) and 0 < time_limit <= 3600):
         _fail(f"--time-limit must be in (0, 3600], got {time_limit}")
+    _check_goals(goals)
     from robotstadium.config import config_hash, record
 
     configuration = effective(config_file, sets, {"experiment.seed": seed, "experiment.disturb": disturb or None,
-                                                  "experiment.time_limit_s": time_limit, "experiment.player": player})
+                                                  "experiment.time_limit_s": time_limit, "experiment.player": player,
+                                                  "experiment.move_ball_every_s": move_ball_every,
+                                                  "experiment.goals": goals})
     experiment = configuration.experiment
     seed, disturb, time_limit, player = experiment.seed, experiment.disturb, experiment.time_limit_s, experiment.player
     from rich.console import Console
@@ -182,7 +200,8 @@ def eval_command(
     result.update(record(configuration))
     (out / "summary.json").write_text(json.dumps(result, indent=2) + "\n")
     table = Table(title=f"{result['episodes']} episodes")
-    for key in ("goal_rate", "time_to_goal_s_median", "time_to_goal_s_p90", "falls_per_episode", "wall_time_s"):
+    for key in ("goal_rate", "time_to_goal_s_median", "time_to_goal_s_p90", "falls_per_episode", "replans_per_episode",
+                "triangulation_error_m_median", "wall_time_s"):
         table.add_row(key, str(result[key]))
     Console().print(table)
     for e in sorted(collected):

@@ -16,6 +16,7 @@ import numpy as np
 from robotstadium.behavior.roles import ROLES
 from robotstadium.experiments.episode_config import EpisodeConfig, draw_start, validate
 from robotstadium.experiments.episode_rules import EpisodeRules
+from robotstadium.experiments.play_metrics import PlayMetrics
 from robotstadium.experiments.recording import EpisodeRecorder
 from robotstadium.player_interface import PlayerContext
 from robotstadium.player_registry import build_player
@@ -45,6 +46,7 @@ def run_episode(cfg: EpisodeConfig, player_factory: Callable | None = None,
     recorder = EpisodeRecorder(cfg.out_dir, video=cfg.video, field=cfg.field, record=cfg.record, viewer=cfg.viewer,
                                video_config=cfg.video_config)
     rules = EpisodeRules(cfg, recorder)
+    metrics = PlayMetrics()
     loc_errors: list[float] = []
     dt = sim.config.control_timestep_s
     error = None
@@ -59,6 +61,7 @@ def run_episode(cfg: EpisodeConfig, player_factory: Callable | None = None,
             frames = sim.step([command])
             truth = sim.truth()
             t = sim.time_s
+            metrics.tick(player, truth, recorder)
             if rules.after_step(sim, truth):
                 recorder.tick(sim, player, truth, force_frame=True, frames=frames)
                 break
@@ -76,6 +79,8 @@ def run_episode(cfg: EpisodeConfig, player_factory: Callable | None = None,
             "scored": outcome == "goal",
             "outcome": outcome,
             "time_to_goal_s": round(goal_time, 2) if goal_time is not None else None,
+            "goals": len(rules.goal_times_s),
+            "goal_times_s": [round(g, 2) for g in rules.goal_times_s],
             "sim_time_s": round(sim.time_s, 2),
             "wall_time_s": round(time.perf_counter() - wall0, 2),
             "falls": stats["falls"],
@@ -88,6 +93,7 @@ def run_episode(cfg: EpisodeConfig, player_factory: Callable | None = None,
             "localization_error_m_p95": round(float(np.percentile(loc_errors, 95)), 3) if loc_errors else None,
             # once a second, for the evaluation's figures over all episodes' ticks
             "localization_errors_m_1hz": [round(e, 3) for e in loc_errors[::10]],
+            **metrics.summary(),
             "seed": cfg.seed,
             "start": {"robot_x_m": round(robot[0], 3), "robot_y_m": round(robot[1], 3),
                       "robot_theta_deg": round(math.degrees(robot[2]), 1), "ball_x_m": round(ball[0], 3),

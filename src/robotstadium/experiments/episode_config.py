@@ -27,6 +27,9 @@ class EpisodeConfig:
     time_limit_s: float = 180.0
     move_ball_every_s: float | None = None
     push_every_s: float | None = None
+    #: the episode ends at this many goals (or the time limit); after each goal before the last
+    #: the referee puts the ball on a new random spot
+    goals: int = 1
     #: magnitude range of a random shove, 0.1 s long, that *may* topple the robot: measured by
     #: `motion-bench --sections pushes` (8 trials each, half of them walking), 10 N toppled 0/8,
     #: 15 N 2/8, 20 N 3/8, 25 N 3/8, 30 N 6/8, 35 N 7/8 (with the standing balance)
@@ -63,6 +66,8 @@ def validate(cfg: EpisodeConfig) -> None:
         raise BadInput(f"--attack must be yellow or blue, got {cfg.attack!r}")
     if not (math.isfinite(cfg.time_limit_s) and 0 < cfg.time_limit_s <= 3600):
         raise BadInput(f"time limit must be in (0, 3600] s, got {cfg.time_limit_s}")
+    if not (isinstance(cfg.goals, int) and cfg.goals >= 1):
+        raise BadInput(f"--goals must be at least 1, got {cfg.goals}")
     if cfg.start_fallen not in (None, "front", "back"):
         raise BadInput(f"--start-fallen must be front or back, got {cfg.start_fallen!r}")
     for name, every in (("--move-ball-every", cfg.move_ball_every_s), ("--push-every", cfg.push_every_s)):

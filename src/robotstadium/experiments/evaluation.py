@@ -20,7 +20,8 @@ import numpy as np
 from robotstadium.experiments.episode_config import EpisodeConfig
 
 CSV_FIELDS = ("episode", "seed", "outcome", "scored", "time_to_goal_s", "sim_time_s", "wall_time_s", "falls",
-              "get_ups", "ball_moves", "localization_error_m_median", "transition_counts", "start")
+              "get_ups", "ball_moves", "localization_error_m_median", "transition_counts", "start", "goals",
+              "replans", "triangulation_error_m_median")
 
 
 #: --disturb: the ball moved every this many seconds, and a shove every this many
@@ -111,6 +112,9 @@ def aggregate(summaries: list[dict], wall_time_s: float) -> dict:
     falls = [s["falls"] for s in summaries if s.get("falls") is not None]
     # every episode's once-a-second errors pooled: the figures over all ticks, not per episode
     loc = [e for s in summaries for e in s.get("localization_errors_m_1hz") or ()]
+    fixes = [e for s in summaries for e in s.get("triangulation_errors_m") or ()]  # every E2 fix
+    replans = [s["replans"] for s in summaries if s.get("replans") is not None]
+    goal_counts = [s["goals"] for s in summaries if s.get("goals") is not None]
     return {
         "episodes": n,
         "goal_rate": round(len(goals) / n, 3) if n else None,
@@ -119,6 +123,10 @@ def aggregate(summaries: list[dict], wall_time_s: float) -> dict:
         "falls_per_episode": round(float(np.mean(falls)), 3) if falls else None,
         "localization_error_m_median": round(float(np.median(loc)), 3) if loc else None,
         "localization_error_m_p95": round(float(np.percentile(loc, 95)), 3) if loc else None,
+        "triangulation_error_m_median": round(float(np.median(fixes)), 3) if fixes else None,
+        "triangulation_fixes": len(fixes),
+        "goals_per_episode": round(float(np.mean(goal_counts)), 3) if goal_counts else None,
+        "replans_per_episode": round(float(np.mean(replans)), 3) if replans else None,
         "transition_coverage": coverage,
         "outcomes": {k: sum(1 for s in summaries if s.get("outcome") == k) for k in ("goal", "own_goal", "timeout", "error")},
         "wall_time_s": round(wall_time_s, 1),
