@@ -9,15 +9,20 @@ from __future__ import annotations
 
 from robotstadium.behavior.fsm import AutomatonTable
 
+#: what the get-up does in this model (motion/get_up.py, GetUpConfig): it rises from the front,
+#: and a robot lying on its back rolls over first. The paper does the opposite (it stands up only
+#: from the back), which does not stand in this model; both tables show the code's way.
+GET_UP_MEANING = "stand up from the front (roll over first when lying on the back)"
+
 STATES: dict[str, str] = {
     "E1": "seek the opposite goal (both posts / left only / right only / none)",
     "E2": "self-localisation by triangulation from the posts and the neck angles",
-    "E3": "seek the ball (orange blob, head sweep, 30 deg more elevation)",
+    "E3": "seek the ball (orange blob, head sweeps at two elevations)",
     "E4": "ball localisation in the robot and field frames",
     "E5": "walk to the ball, keeping it in view",
     "E6": "adjust position: first post plus the offset to the goal centre",
     "E7": "kick to goal in the computed direction",
-    "E8": "stand up (roll over first when lying face down)",
+    "E8": GET_UP_MEANING,
 }
 
 EVENTS: dict[str, str] = {

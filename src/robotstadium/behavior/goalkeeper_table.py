@@ -7,6 +7,7 @@ E1..E8 / T1..T13 in logs. As for the field player, a fall (K8) leads from every 
 
 from __future__ import annotations
 
+from robotstadium.behavior.field_player_table import GET_UP_MEANING
 from robotstadium.behavior.fsm import AutomatonTable
 
 STATES: dict[str, str] = {
@@ -14,7 +15,7 @@ STATES: dict[str, str] = {
     "G2": "guard: stand on the line between the ball and the goal centre, in the goal area",
     "G3": "block: step to where the shot will cross the goal line",
     "G4": "clear: walk to the ball in the goal area and kick it away",
-    "G5": "stand up (roll over first when lying face down)",
+    "G5": GET_UP_MEANING,
 }
 
 EVENTS: dict[str, str] = {
