@@ -23,6 +23,7 @@ def _register() -> None:
         "robotstadium.commands.gc_commands",
         "robotstadium.tools.perception_commands",
         "robotstadium.experiments.commands",
+        "robotstadium.experiments.ablation_commands",
         "robotstadium.config.commands",
         "robotstadium.replay.commands",
         "robotstadium.tools.env_bench_commands",

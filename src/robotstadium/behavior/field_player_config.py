@@ -14,6 +14,7 @@ from typing import Literal
 
 from robotstadium import nao
 from robotstadium.field import DEFAULT_FIELD
+from robotstadium.behavior.departures import PAPER_SETTINGS
 from robotstadium.behavior.walk_control import WalkControlConfig
 from robotstadium.motion.kicks import RIGHT_KICK_GEOMETRY, KickGeometry
 
@@ -149,26 +150,10 @@ class FieldPlayerConfig:
 
 DEFAULT_FIELD_PLAYER = FieldPlayerConfig()
 
-#: every departure from the paper that a switch undoes: the key under behavior.field_player ->
-#: the paper's value (ours is the default above). The get-up has none: the paper stands up from
-#: the back only, rolling a robot that lies face down, and in this model the get-up from the back
-#: does not stand (motion/get_up.py: the hip pitch stops at -88 deg, the ankle at -68 deg, and a
-#: robot sitting on its pelvis cannot bring its centre of mass over its feet), so every player
-#: rises from the front and rolls a robot lying on its back first.
-PAPER_SETTINGS: dict[str, object] = {
-    "walk.walk_rule": "paper",
-    "walk.turn_rule": "paper_10deg",
-    "ball_search": "paper",
-    "search_events": "per_image",
-    "goal_search_body_turn": False,
-    "goal_search_step_out": False,
-    "pose_source": "triangulation",
-    "side_kick_enabled": True,
-}
-
 
 def paper_rules(config: FieldPlayerConfig, keys: tuple[str, ...] | None = None) -> FieldPlayerConfig:
-    """`config` with the paper's setting of every switch (or of those in `keys`)."""
+    """`config` with the paper's setting of every switch (or of those in `keys`): departures.py.
+    The get-up has none: the model cannot stand up from the back, the paper's way."""
     chosen = PAPER_SETTINGS if keys is None else {k: PAPER_SETTINGS[k] for k in keys}
     top = {k: v for k, v in chosen.items() if not k.startswith("walk.")}
     walk = {k.removeprefix("walk."): v for k, v in chosen.items() if k.startswith("walk.")}

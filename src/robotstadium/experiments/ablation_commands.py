@@ -1,0 +1,67 @@
+"""`robotstadium ablation`: what each departure from the paper buys, measured, as a README table."""
+
+from __future__ import annotations
+
+import json
+import math
+from pathlib import Path
+from typing import List, Optional
+
+import typer
+
+from robotstadium.errors import fail as _fail, report_bad_input_in
+
+
+def ablation(
+    episodes: int = typer.Option(40, "--episodes", help="seeded episodes per row (the same seeds for every row)"),
+    jobs: int = typer.Option(2, "--jobs"),
+    seed: int = typer.Option(1, "--seed"),
+    disturb: Optional[List[str]] = typer.Option(None, "--disturb", help="a disturbance, passed to eval as "
+                                                "experiment.disturb (repeat for more tables; default: undisturbed)"),
+    time_limit: Optional[float] = typer.Option(None, "--time-limit", help="simulated seconds per episode"),
+    only: Optional[str] = typer.Option(None, "--only", help="comma-separated rows (default: all)"),
+    out: Path = typer.Option(Path("runs/ablation"), "--out", help="one eval folder per row and disturbance"),
+    readme: Optional[Path] = typer.Option(None, "--readme", help="replace this file's ablation section"),
+    json_out: bool = typer.Option(False, "--json"),
+) -> None:
+    """The default player with each departure from the paper undone alone, N seeded episodes a row."""
+    from robotstadium.experiments import ablation as ab
+
+    if not 1 <= episodes <= 100_000:
+        _fail(f"--episodes must be 1..100000, got {episodes}")
+    if not 1 <= jobs <= 64:
+        _fail(f"--jobs must be 1..64, got {jobs}")
+    if time_limit is not None and not (math.isfinite(time_limit) and 0 < time_limit <= 3600):
+        _fail(f"--time-limit must be in (0, 3600], got {time_limit}")
+    if readme is not None and not readme.is_file():
+        _fail(f"--readme {readme}: no such file")
+    selected = ab.select(only)
+    profiles: list[str | None] = list(disturb) if disturb else [None]
+    tables, measured = [], {}
+    for profile in profiles:
+        results, commands = {}, {}
+        for k, row in enumerate(selected, 1):
+            typer.echo(f"[{k}/{len(selected)}] {row.name}" + (f", disturbance {profile}" if profile else ""), err=True)
+            commands[row.name] = "robotstadium " + " ".join(ab.eval_args(row, episodes, jobs, seed, profile, time_limit))
+            results[row.name] = ab.run_row(ab.eval_args(row, episodes, jobs, seed, profile, time_limit,
+                                                        out / ab.folder(row, profile)))
+        tables.append(ab.table(results, commands, profile))
+        measured[profile or "none"] = {name: {k: r.get(k) for k in ("goal_rate", "time_to_goal_s_median",
+                                                                      "falls_per_episode", "episodes")}
+                                       for name, r in results.items()}
+    invocation = f"robotstadium ablation --episodes {episodes} --jobs {jobs} --seed {seed}" + "".join(
+        f" --disturb {p}" for p in profiles if p) + (f" --time-limit {time_limit:g}" if time_limit else "") + (
+        f" --only {only}" if only else "") + (" --readme README.md" if readme else "")
+    text = ab.section(tables, episodes, invocation)
+    out.mkdir(parents=True, exist_ok=True)
+    (out / "ablation.md").write_text(text)
+    if readme is not None:
+        readme.write_text(ab.splice(readme.read_text(), text))
+    typer.echo(text)
+    if json_out:
+        typer.echo(json.dumps({"episodes_per_row": episodes, "seed": seed, "rows": measured}))
+
+
+def register(app: typer.Typer) -> None:
+    app.command()(ablation)
+    report_bad_input_in(app)

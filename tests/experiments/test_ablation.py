@@ -1,0 +1,51 @@
+"""The ablation's rows, commands and table (no episodes played here: the table is built from summaries)."""
+
+from __future__ import annotations
+
+import pytest
+
+from robotstadium.behavior.departures import DEPARTURES
+from robotstadium.behavior.field_player_config import DEFAULT_FIELD_PLAYER, paper_rules
+from robotstadium.config.options import effective
+from robotstadium.errors import BadInput
+from robotstadium.experiments import ablation as ab
+
+
+def test_one_row_per_switch_between_the_default_and_paper_strict():
+    rows = ab.rows()
+    assert rows[0].name == "default" and rows[0].sets == () and rows[0].player == "paper"
+    assert rows[-1].name == "paper-strict" and rows[-1].player == "paper-strict"
+    switched = [d for d in DEPARTURES if d.key is not None]
+    assert [r.departure for r in rows[1:-1]] == switched
+
+
+@pytest.mark.parametrize("row", ab.rows()[1:-1], ids=lambda r: r.name)
+def test_each_row_sets_its_switch_alone_through_the_configuration(row):
+    played = effective(None, list(row.sets), {}).behavior.field_player
+    assert played == paper_rules(DEFAULT_FIELD_PLAYER, (row.departure.key,))
+    assert played != DEFAULT_FIELD_PLAYER
+
+
+def test_the_commands_are_eval_with_the_same_seeds_and_the_disturbance_passed_through():
+    row = ab.select("walk-rule")[0]
+    args = ab.eval_args(row, 40, 2, 1, "paper", None)
+    assert args[:7] == ["eval", "--episodes", "40", "--jobs", "2", "--seed", "1"]
+    assert "behavior.field_player.walk.walk_rule=paper" in args and "experiment.disturb=paper" in args
+    assert "--player" in ab.eval_args(ab.select("paper-strict")[0], 40, 2, 1, None, None)
+    with pytest.raises(BadInput, match="known: default, walk-rule"):
+        ab.select("walk-rule,nothing")
+
+
+def test_the_table_has_every_departure_and_the_readme_section_is_replaced_in_place():
+    summary = {"goal_rate": 0.9, "episodes": 10, "outcomes": {"goal": 9}, "time_to_goal_s_median": 41.25}
+    names = [r.name for r in ab.rows()]
+    text = ab.table({n: summary for n in names}, {n: f"robotstadium eval {n}" for n in names}, None)
+    for d in DEPARTURES:
+        assert d.name in text
+    assert text.count("0.90 (9/10)") == len(names) and "41.2" in text and "no switch" in text
+    section = ab.section([text], 10, "robotstadium ablation --episodes 10")
+    readme = "# x\n\nintro\n\n## Later\n"
+    once = ab.splice(readme, section)
+    assert once.startswith(readme.rstrip("\n")) and ab.TITLE in once
+    again = ab.splice(once.replace("0.90", "0.80"), section)
+    assert again == once and again.count(ab.TITLE) == 1
