@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import json
-import math
 from pathlib import Path
 from typing import List, Optional
 
@@ -26,13 +25,9 @@ def ablation(
 ) -> None:
     """The default player with each departure from the paper undone alone, N seeded episodes a row."""
     from robotstadium.experiments import ablation as ab
+    from robotstadium.experiments.commands import check_batch
 
-    if not 1 <= episodes <= 100_000:
-        _fail(f"--episodes must be 1..100000, got {episodes}")
-    if not 1 <= jobs <= 64:
-        _fail(f"--jobs must be 1..64, got {jobs}")
-    if time_limit is not None and not (math.isfinite(time_limit) and 0 < time_limit <= 3600):
-        _fail(f"--time-limit must be in (0, 3600], got {time_limit}")
+    check_batch(episodes, jobs, time_limit)
     if readme is not None and not readme.is_file():
         _fail(f"--readme {readme}: no such file")
     selected = ab.select(only)

@@ -67,6 +67,16 @@ def _check_goals(goals: int | None) -> None:
         _fail(f"--goals must be at least 1, got {goals}")
 
 
+def check_batch(episodes: int, jobs: int, time_limit: float | None) -> None:
+    """Bad --episodes, --jobs or --time-limit of a batch of episodes exits 2 naming it."""
+    if not 1 <= episodes <= 100_000:
+        _fail(f"--episodes must be 1..100000, got {episodes}")
+    if not 1 <= jobs <= 64:
+        _fail(f"--jobs must be 1..64, got {jobs}")
+    if time_limit is not None and not (math.isfinite(time_limit) and 0 < time_limit <= 3600):
+        _fail(f"--time-limit must be in (0, 3600], got {time_limit}")
+
+
 def run(
     seed: Optional[int] = typer.Option(None, "--seed", help="draws robot and ball positions when not given "
                                        "(key experiment.seed, default 0)"),
@@ -155,12 +165,7 @@ def eval_command(
     json_out: bool = typer.Option(False, "--json"),
 ) -> None:
     """Many seeded episodes in parallel: goal rate, time to goal, falls, transition coverage."""
-    if not 1 <= episodes <= 100_000:
-        _fail(f"--episodes must be 1..100000, got {episodes}")
-    if not 1 <= jobs <= 64:
-        _fail(f"--jobs must be 1..64, got {jobs}")
-    if time_limit is not None and not (math.isfinite(time_limit) and 0 < time_limit <= 3600):
-        _fail(f"--time-limit must be in (0, 3600], got {time_limit}")
+    check_batch(episodes, jobs, time_limit)
     _check_goals(goals)
     from robotstadium.config import config_hash, record
 
