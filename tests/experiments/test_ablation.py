@@ -49,3 +49,16 @@ def test_the_table_has_every_departure_and_the_readme_section_is_replaced_in_pla
     assert once.startswith(readme.rstrip("\n")) and ab.TITLE in once
     again = ab.splice(once.replace("0.90", "0.80"), section)
     assert again == once and again.count(ab.TITLE) == 1
+
+
+def test_an_interrupted_row_gives_its_table_from_what_it_stored(tmp_path):
+    from robotstadium.experiments.evaluation import ResultStore
+
+    assert ab.stored(tmp_path, 10) is None
+    store = ResultStore(tmp_path)
+    for e, outcome in enumerate(("goal", "timeout", "goal")):
+        store.add(e, {"outcome": outcome, "time_to_goal_s": 10.0 + e if outcome == "goal" else None, "seed": e})
+    store.db.close()
+    first_two = ab.stored(tmp_path, 2)
+    assert first_two["episodes"] == 2 and first_two["goal_rate"] == 0.5
+    assert ab.stored(tmp_path, 10)["time_to_goal_s_median"] == 11.0

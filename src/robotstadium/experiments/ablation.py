@@ -84,6 +84,21 @@ def run_row(args: list[str]) -> dict:
     return json.loads(lines[-1])
 
 
+def stored(out: Path, episodes: int) -> dict | None:
+    """A row's figures from the episodes its folder holds (the first `episodes` of them), without
+    playing any: an interrupted ablation still gives its table. None when it holds none."""
+    from robotstadium.experiments.evaluation import aggregate
+
+    path = out / "episodes.sqlite"
+    if not path.exists():
+        return None
+    import sqlite3
+
+    with sqlite3.connect(path) as db:
+        done = {e: json.loads(s) for e, s in db.execute("SELECT episode, summary FROM episodes") if e < episodes}
+    return aggregate([done[e] for e in sorted(done)], 0.0) if done else None
+
+
 def _rate(summary: dict) -> str:
     goals = summary.get("outcomes", {}).get("goal", 0)
     return f"{summary['goal_rate']:.2f} ({goals}/{summary['episodes']})"
@@ -109,6 +124,8 @@ def table(results: dict[str, dict], commands: dict[str, str], disturb: str | Non
             lines.append(f"| {d.name} | {_cell(d.paper)} | {_cell(d.ours)} | {_cell(d.why)} | no switch | - | - |")
             continue
         if name not in results:
+            lines.append(f"| {d.name} (`{d.key}`) | {_cell(d.paper)} | {_cell(d.ours)} | {_cell(d.why)} | "
+                         f"not measured | - | `{commands[name]}` |")
             continue
         r = results[name]
         lines.append(f"| {d.name} (`{d.key}`) | {_cell(d.paper)} | {_cell(d.ours)} | {_cell(d.why)} | {_rate(r)} | "
@@ -138,4 +155,4 @@ def splice(readme: str, text: str) -> str:
     return readme.rstrip("\n") + "\n\n" + text
 
 
-__all__ = ["Row", "rows", "select", "folder", "eval_args", "run_row", "table", "section", "splice"]
+__all__ = ["Row", "rows", "select", "folder", "eval_args", "run_row", "stored", "table", "section", "splice"]

@@ -21,6 +21,8 @@ def ablation(
     only: Optional[str] = typer.Option(None, "--only", help="comma-separated rows (default: all)"),
     out: Path = typer.Option(Path("runs/ablation"), "--out", help="one eval folder per row and disturbance"),
     readme: Optional[Path] = typer.Option(None, "--readme", help="replace this file's ablation section"),
+    from_stored: bool = typer.Option(False, "--stored", help="play nothing: the table from the episodes the "
+                                     "folders hold (an interrupted ablation; rows say how many)"),
     json_out: bool = typer.Option(False, "--json"),
 ) -> None:
     """The default player with each departure from the paper undone alone, N seeded episodes a row."""
@@ -38,15 +40,21 @@ def ablation(
         for k, row in enumerate(selected, 1):
             typer.echo(f"[{k}/{len(selected)}] {row.name}" + (f", disturbance {profile}" if profile else ""), err=True)
             commands[row.name] = "robotstadium " + " ".join(ab.eval_args(row, episodes, jobs, seed, profile, time_limit))
-            results[row.name] = ab.run_row(ab.eval_args(row, episodes, jobs, seed, profile, time_limit,
-                                                        out / ab.folder(row, profile)))
+            if from_stored:
+                result = ab.stored(out / ab.folder(row, profile), episodes)
+            else:
+                result = ab.run_row(ab.eval_args(row, episodes, jobs, seed, profile, time_limit,
+                                                 out / ab.folder(row, profile)))
+            if result is not None:
+                results[row.name] = result
         tables.append(ab.table(results, commands, profile))
         measured[profile or "none"] = {name: {k: r.get(k) for k in ("goal_rate", "time_to_goal_s_median",
                                                                       "falls_per_episode", "episodes")}
                                        for name, r in results.items()}
     invocation = f"robotstadium ablation --episodes {episodes} --jobs {jobs} --seed {seed}" + "".join(
         f" --disturb {p}" for p in profiles if p) + (f" --time-limit {time_limit:g}" if time_limit else "") + (
-        f" --only {only}" if only else "") + (" --readme README.md" if readme else "")
+        f" --only {only}" if only else "") + (" --readme README.md" if readme else "") + (
+        " --stored" if from_stored else "")
     text = ab.section(tables, episodes, invocation)
     out.mkdir(parents=True, exist_ok=True)
     (out / "ablation.md").write_text(text)
