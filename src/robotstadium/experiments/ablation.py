@@ -109,6 +109,11 @@ def _median(summary: dict) -> str:
     return "-" if t is None else f"{t:.1f}"
 
 
+def _falls(summary: dict) -> str:
+    f = summary.get("falls_per_episode")
+    return "-" if f is None else f"{f:.2f}"
+
+
 def _cell(text: str) -> str:
     return text.replace("|", "\\|")
 
@@ -117,23 +122,23 @@ def table(results: dict[str, dict], commands: dict[str, str], disturb: str | Non
     """One Markdown table: a row per departure (its measured effect), then the default and paper-strict."""
     lines = [f"**{'Undisturbed' if disturb is None else f'Disturbance {disturb!r}'}**", "",
              "| departure | the paper | ours (the default) | why | goal rate, the paper's side | "
-             "median time to goal (s) | measured by |", "|---|---|---|---|---|---|---|"]
+             "median time to goal (s) | falls an episode | measured by |", "|---|---|---|---|---|---|---|---|"]
     for d in DEPARTURES:
         name = d.id
         if d.key is None:
-            lines.append(f"| {d.name} | {_cell(d.paper)} | {_cell(d.ours)} | {_cell(d.why)} | no switch | - | - |")
+            lines.append(f"| {d.name} | {_cell(d.paper)} | {_cell(d.ours)} | {_cell(d.why)} | no switch | - | - | - |")
             continue
         if name not in results:
             lines.append(f"| {d.name} (`{d.key}`) | {_cell(d.paper)} | {_cell(d.ours)} | {_cell(d.why)} | "
-                         f"not measured | - | `{commands[name]}` |")
+                         f"not measured | - | - | `{commands[name]}` |")
             continue
         r = results[name]
         lines.append(f"| {d.name} (`{d.key}`) | {_cell(d.paper)} | {_cell(d.ours)} | {_cell(d.why)} | {_rate(r)} | "
-                     f"{_median(r)} | `{commands[name]}` |")
+                     f"{_median(r)} | {_falls(r)} | `{commands[name]}` |")
     for name, label in (("default", "none: the default, ours everywhere"), ("paper-strict", "all: `paper-strict`")):
         if name in results:
             r = results[name]
-            lines.append(f"| {label} | | | | {_rate(r)} | {_median(r)} | `{commands[name]}` |")
+            lines.append(f"| {label} | | | | {_rate(r)} | {_median(r)} | {_falls(r)} | `{commands[name]}` |")
     return "\n".join(lines) + "\n"
 
 
