@@ -52,6 +52,9 @@ class PlayerDebug:
     transitions: tuple
     transition_counts: dict
     role: str | None = None  # the registered role whose table the state and the events belong to
+    #: E2's latest triangulated pose (None before the first), for scoring it against the truth
+    triangulation: RobotPose | None = None
+    replans: int | None = None  # the field player's replans (situation.BehaviorMemory.replans)
 
 
 class Player:
@@ -71,7 +74,7 @@ class Player:
         self.ball_filter = BallFilter(loc.ball_filter)
         self.role_spec = registered_role(config.role)
         self.behavior = self.role_spec.build(settings.role_config(config.role), field,
-                                        make_triangulator(field, lambda: self.pose, loc.triangulation), 0.0)
+                                        make_triangulator(field, self._triangulation_prior, loc.triangulation), 0.0)
         self.motion = MotionEngine(EngineConfig(walk=settings.motion.walk))
         self.status = MotionStatus(motion="stand", done=True)
         self.pose = self.self_locator.pose
@@ -112,6 +115,14 @@ class Player:
             self.self_locator.seed(located)
             self.pose = self.self_locator.pose
 
+    def _triangulation_prior(self) -> RobotPose | None:
+        """What picks between two poses that fit the posts equally: the filter's pose, or, when
+        the behavior acts on triangulation alone (pose_source), its own pose carried from E2."""
+        if getattr(getattr(self.behavior, "config", None), "pose_source", "filter") == "filter":
+            return self.pose
+        last = self.behavior.last_situation
+        return last.pose if last is not None else None
+
     def decide(self, frame: SensorFrame, inputs: BehaviorInputs) -> MotionRequest:
         """The role's automaton alone (the paper's single player); a team player puts the game state above it."""
         request, _events = self.behavior.step(inputs)
@@ -122,8 +133,11 @@ class Player:
 
     @property
     def debug(self) -> PlayerDebug:
+        memory = getattr(self.behavior, "memory", None)
+        fix = memory.located if getattr(memory, "located_source", None) == "triangulation" else None
         return PlayerDebug(self.behavior.state, self.status.motion, self.pose, self.ball, self.percepts,
-                           self.last_image, self.behavior.log, dict(self.behavior.counts), self.role_spec.name)
+                           self.last_image, self.behavior.log, dict(self.behavior.counts), self.role_spec.name,
+                           triangulation=fix, replans=getattr(memory, "replans", None))
 
 
 __all__ = ["Player", "PlayerConfig", "PlayerDebug"]
