@@ -6,7 +6,7 @@ import sys
 
 import typer
 
-from robotstadium.errors import EXIT_BAD_INPUT, BadInput, fail  # noqa: F401  (fail: one place, errors.py)
+from robotstadium.errors import EXIT_BAD_INPUT, BadInput, fail, sigterm_interrupts  # noqa: F401  (fail: errors.py)
 
 app = typer.Typer(add_completion=False, no_args_is_help=True, help="A Nao soccer player and its MuJoCo stadium.")
 
@@ -23,6 +23,7 @@ def _register() -> None:
         "robotstadium.commands.gc_commands",
         "robotstadium.tools.perception_commands",
         "robotstadium.experiments.commands",
+        "robotstadium.experiments.match_commands",
         "robotstadium.config.commands",
         "robotstadium.replay.commands",
         "robotstadium.tools.env_bench_commands",
@@ -39,6 +40,7 @@ def _register() -> None:
 
 def main() -> None:
     _register()
+    sigterm_interrupts()
     try:
         app()
     except BadInput as exc:  # bad input only: any other exception is a bug and keeps its traceback

@@ -40,6 +40,17 @@ def reports_bad_input(command):
     return run
 
 
+def _terminate(signum: int, _frame: object) -> None:
+    raise KeyboardInterrupt(f"signal {signum}")
+
+
+def sigterm_interrupts() -> None:
+    """A kill (SIGTERM) stops a command as Ctrl-C does: summaries say "interrupted", files are kept."""
+    import signal
+
+    signal.signal(signal.SIGTERM, _terminate)
+
+
 def report_bad_input_in(app) -> None:
     """Wrap every command registered in a typer app (and its sub-apps) with `reports_bad_input`.
 
@@ -51,4 +62,4 @@ def report_bad_input_in(app) -> None:
         report_bad_input_in(group.typer_instance)
 
 
-__all__ = ["BadInput", "fail", "reports_bad_input", "report_bad_input_in", "EXIT_OK", "EXIT_INTERNAL_ERROR", "EXIT_BAD_INPUT", "EXIT_INTERRUPTED"]
+__all__ = ["BadInput", "fail", "sigterm_interrupts", "reports_bad_input", "report_bad_input_in", "EXIT_OK", "EXIT_INTERNAL_ERROR", "EXIT_BAD_INPUT", "EXIT_INTERRUPTED"]

@@ -63,4 +63,4 @@ def test_cli_unwritable_out_exits_2(tmp_path):
     blocker.write_text("not a folder")
     result = CliRunner().invoke(_app(), ["fsm", "--out", str(blocker / "fsm.mmd")])
     assert result.exit_code == 2
-    assert result.stderr.startswith("error: cannot write")
+    assert result.stderr.startswith("error: --out") and "a_file is a file, not a folder" in result.stderr

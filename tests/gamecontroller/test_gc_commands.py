@@ -107,7 +107,7 @@ def test_decode_invalid_file_exits_2_with_the_reason(app, tmp_path, content, rea
 
 def test_decode_missing_file_exits_2(app, tmp_path):
     result = CliRunner().invoke(app, ["gc", "decode", str(tmp_path / "none.bin")])
-    assert result.exit_code == 2 and "error: cannot read" in result.stderr
+    assert result.exit_code == 2 and "none.bin: cannot read it: no such file" in result.stderr
 
 
 def test_sample_then_decode(app, tmp_path):

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import math
 import signal
 import time
 from pathlib import Path
@@ -10,13 +11,16 @@ from pathlib import Path
 import typer
 
 from robotstadium.errors import fail as _fail, report_bad_input_in
+from robotstadium.outputs import check_file, read_capped, write_bytes
 
 from robotstadium.gamecontroller.client import ClientConfig, GameControllerClient
 from robotstadium.gamecontroller.codec import PacketError
 from robotstadium.gamecontroller.constants import (
     GAMECONTROLLER_DATA_PORT,
     GAMECONTROLLER_RETURN_PORT,
+    MAX_PACKET_SIZE_BYTES,
     GameState,
+    HL_MAX_PLAYERS,
     ReturnMessage,
 )
 from robotstadium.gamecontroller.json_view import decode_any_packet, game_control_data_json, packet_json
@@ -31,10 +35,7 @@ def decode(
     as_json: bool = typer.Option(False, "--json", help="print the packet as one JSON object"),
 ) -> None:
     """Decode one GameController packet from FILE."""
-    try:
-        data = file.read_bytes()
-    except OSError as exc:
-        _fail(f"cannot read {file}: {exc.strerror or exc}")
+    data = read_capped(file, MAX_PACKET_SIZE_BYTES, "FILE")
     try:
         packet = decode_any_packet(data)
     except PacketError as exc:
@@ -67,13 +68,17 @@ def listen(
     """Receive GameController packets and print them."""
     if count < 1:
         _fail(f"--count must be at least 1, got {count}")
-    if timeout_s <= 0:
-        _fail(f"--timeout must be positive, got {timeout_s}")
+    if not (math.isfinite(timeout_s) and 0 < timeout_s <= 86_400):
+        _fail(f"--timeout must be in (0, 86400] seconds, got {timeout_s}")
+    if not (team == -1 or 0 <= team <= 255):
+        _fail(f"--team must be a team number 0..255 (or -1: any), got {team}")
+    if not 0 <= player <= HL_MAX_PLAYERS:
+        _fail(f"--player must be 0..{HL_MAX_PLAYERS} (0: no answers), got {player}")
     for name, value in (("--port", port), ("--return-port", return_port)):
         if not 0 <= value <= 65535:
             _fail(f"{name} must be 0..65535, got {value}")
     if player and team < 0:
-        _fail("--player needs --team")
+        _fail(f"--player {player} needs --team")
     config = ClientConfig(team_number=None if team < 0 else team, bind_address=bind, port=port, return_port=return_port)
     try:
         client = GameControllerClient(config)
@@ -128,10 +133,12 @@ def _receive(client: GameControllerClient, packets: list, count: int, deadline: 
 @gc_app.command("sample")
 def sample(
     out: Path = typer.Argument(..., help="file to write one 688-byte packet to"),
+    overwrite: bool = typer.Option(False, "--overwrite", help="OUT may exist: replace it"),
     state: str = typer.Option("playing", "--state", help="initial | ready | set | playing | finished"),
     teams: str = typer.Option("1,2", "--teams", help="the two team numbers, comma separated"),
 ) -> None:
     """Write a sample Humanoid League packet (to try `gc decode` on)."""
+    check_file(out, "OUT")
     try:
         state_value = GameState[state.upper()]
     except KeyError:
@@ -143,7 +150,9 @@ def sample(
         data = PacketBuilder(MatchSetup(team_numbers=numbers)).build(state_value)  # type: ignore[arg-type]
     except ValueError:
         _fail(f"--teams needs two different numbers 0..255, got {teams!r}")
-    out.write_bytes(data)
+    if out.exists() and not overwrite:
+        _fail(f"OUT {out} exists; give --overwrite to replace it, or another file name")
+    write_bytes(out, data)
     typer.echo(f"wrote {len(data)} bytes to {out}")
 
 

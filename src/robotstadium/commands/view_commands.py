@@ -5,23 +5,31 @@ from __future__ import annotations
 import json
 import math
 from pathlib import Path
+from typing import Optional
 
 import typer
 
+from robotstadium.config.options import OVERWRITE_OPTION
 from robotstadium.errors import fail as _fail, report_bad_input_in
+from robotstadium.outputs import atomic_path, check_folder, default_folder, prepare_folder
+from robotstadium.seeds import check_seed
 
 
 def view(
-    out: Path = typer.Option(Path("runs/view"), "--out", help="folder for the PNGs"),
+    out: Optional[Path] = typer.Option(None, "--out", help="folder for the PNGs (default runs/view-<time>-<suffix>)"),
+    overwrite: bool = OVERWRITE_OPTION,
     robots: int = typer.Option(1, "--robots", help="number of robots (1..6)"),
     seed: int = typer.Option(0, "--seed"),
     settle_s: float = typer.Option(0.5, "--settle-s", help="simulated seconds to stand before the pictures"),
 ) -> None:
     """Write the overview and each robot's top and bottom camera images as PNGs."""
+    out = check_folder(out or default_folder("view"))
+    check_seed(seed)
     if not 1 <= robots <= 6:
         _fail(f"--robots must be 1..6, got {robots}")
-    if not (0 <= settle_s <= 60):
+    if not (0 <= settle_s <= 60):  # NaN fails this too
         _fail(f"--settle-s must be in [0, 60], got {settle_s}")
+    prepare_folder(out, overwrite=overwrite)
     import imageio.v3 as iio
     import numpy as np
 
@@ -37,14 +45,15 @@ def view(
     stand = ActuatorCommand(STAND_POSE_RAD.copy(), np.ones(nao.JOINT_COUNT), ())
     for _ in range(int(settle_s / sim.config.control_timestep_s)):
         sim.step([stand] * robots)
-    out.mkdir(parents=True, exist_ok=True)
-    written = [out / "overview.png"]
-    iio.imwrite(written[0], sim.render_overview(960, 640))
+    images = {out / "overview.png": sim.render_overview(960, 640)}
     for r in range(robots):
         for cam in nao.CAMERA_NAMES:
-            path = out / f"robot{r}_{cam}.png"
-            iio.imwrite(path, sim.render_camera(r, cam))
-            written.append(path)
+            images[out / f"robot{r}_{cam}.png"] = sim.render_camera(r, cam)
+    written = []
+    for path, pixels in images.items():
+        with atomic_path(path) as tmp:
+            iio.imwrite(tmp, pixels)
+        written.append(path)
     for p in written:
         typer.echo(str(p))
 

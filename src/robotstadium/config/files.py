@@ -18,17 +18,22 @@ import tomli_w
 
 from robotstadium.config.schema import ConfigError, to_data, validate
 from robotstadium.config.tree import DEFAULT_CONFIGURATION, Configuration
+from robotstadium.outputs import read_capped
+
+
+#: a configuration file is a few kilobytes: a longer one (or an endless one, /dev/zero) is refused
+MAX_CONFIG_FILE_BYTES = 1 << 20
 
 
 def read_file(path: Path | str) -> dict:
     path = Path(path)
+    if path.exists() and not path.is_file():
+        raise ConfigError(f"--config {path}: not a regular file")
+    data = read_capped(path, MAX_CONFIG_FILE_BYTES, "--config")
     try:
-        with open(path, "rb") as fh:
-            return tomllib.load(fh)
-    except FileNotFoundError:
-        raise ConfigError(f"--config: no file {path}") from None
-    except OSError as exc:
-        raise ConfigError(f"--config: cannot read {path}: {exc.strerror or exc}") from None
+        return tomllib.loads(data.decode("utf-8"))
+    except UnicodeDecodeError as exc:
+        raise ConfigError(f"--config {path}: not UTF-8 text ({exc.reason} at byte {exc.start})") from None
     except tomllib.TOMLDecodeError as exc:
         raise ConfigError(f"--config {path}: not valid TOML ({exc})") from None
 

@@ -9,6 +9,7 @@ import typer
 
 CONFIG_OPTION = typer.Option(None, "--config", help="a TOML file of configuration (robotstadium config show prints one)")
 SET_OPTION = typer.Option([], "--set", help="KEY.PATH=VALUE, e.g. experiment.time_limit_s=60 (repeatable)")
+OVERWRITE_OPTION = typer.Option(False, "--overwrite", help="--out may hold earlier results: delete them first")
 
 ConfigFile = Optional[Path]
 Sets = List[str]
@@ -24,8 +25,7 @@ def effective(config_file: ConfigFile, sets: Sets, flags: Mapping[str, Any] | No
 def write_config(out_dir: Path, configuration) -> Path:
     """config.toml beside the results: `--config` on it runs the same configuration again."""
     from robotstadium.config import to_toml
+    from robotstadium.outputs import write_text
 
     out_dir.mkdir(parents=True, exist_ok=True)
-    path = out_dir / "config.toml"
-    path.write_text(to_toml(configuration))
-    return path
+    return write_text(out_dir / "config.toml", to_toml(configuration))

@@ -21,6 +21,7 @@ from typing import Any, Literal, Union
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, create_model
 
 from robotstadium.errors import BadInput
+from robotstadium.seeds import SEED_MAX
 
 #: a field whose name ends so is never negative (a duration, a force, a mass, a rate, a size...)
 NON_NEGATIVE_SUFFIXES = ("_s", "_n", "_kg", "_hz", "_fps", "_mps2", "_px", "_count", "_ticks", "_samples",
@@ -29,6 +30,8 @@ FRACTION_SUFFIXES = ("_fraction", "_ratio")
 #: the bounds the commands check, by key path (inclusive unless said)
 BOUNDS: dict[str, dict[str, float]] = {
     "experiment.time_limit_s": {"gt": 0.0, "le": 3600.0},
+    "experiment.seed": {"ge": 0, "le": SEED_MAX},
+    "match.seed": {"ge": 0, "le": SEED_MAX},
     "experiment.move_ball_every_s": {"ge": 1.0},
     "experiment.push_every_s": {"ge": 1.0},
     "match.half_s": {"ge": 1.0, "le": 3600.0},

@@ -69,6 +69,9 @@ def run_episode(cfg: EpisodeConfig, player_factory: Callable | None = None,
             recorder.tick(sim, player, truth, frames=frames)
             if on_tick is not None:
                 on_tick(t)
+    except KeyboardInterrupt:  # Ctrl-C or a kill: the summary says so, what was written stays
+        rules.outcome = "interrupted"
+        raise
     finally:
         counts, get_ups = _event_counts(player)
         outcome, goal_time, stats = rules.outcome, rules.goal_time_s, rules.stats

@@ -62,7 +62,7 @@ def validate(cfg: EpisodeConfig) -> None:
     if cfg.attack not in ("yellow", "blue"):
         raise BadInput(f"--attack must be yellow or blue, got {cfg.attack!r}")
     if not (math.isfinite(cfg.time_limit_s) and 0 < cfg.time_limit_s <= 3600):
-        raise BadInput(f"time limit must be in (0, 3600] s, got {cfg.time_limit_s}")
+        raise BadInput(f"--time-limit: the time limit must be in (0, 3600] s, got {cfg.time_limit_s}")
     if cfg.start_fallen not in (None, "front", "back"):
         raise BadInput(f"--start-fallen must be front or back, got {cfg.start_fallen!r}")
     for name, every in (("--move-ball-every", cfg.move_ball_every_s), ("--push-every", cfg.push_every_s)):
@@ -71,27 +71,37 @@ def validate(cfg: EpisodeConfig) -> None:
     if cfg.robot_pose is not None:
         x, y, _ = cfg.robot_pose
         if not f.inside_field(x, y):
-            raise BadInput(f"robot position ({x}, {y}) m is outside the field (|x| <= {f.half_length_m}, |y| <= {f.half_width_m})")
+            raise BadInput(f"--robot {x},{y}: the robot position is outside the field (|x| <= {f.half_length_m}, "
+                           f"|y| <= {f.half_width_m} m)")
     if cfg.ball_xy_m is not None:
         bx, by = cfg.ball_xy_m
         if not f.inside_field(bx, by):
-            raise BadInput(f"ball position ({bx}, {by}) m is outside the field")
+            raise BadInput(f"--ball {bx},{by}: the ball position is outside the field (|x| <= {f.half_length_m}, "
+                           f"|y| <= {f.half_width_m} m)")
         if cfg.robot_pose is not None and math.hypot(bx - cfg.robot_pose[0], by - cfg.robot_pose[1]) < 0.12:
-            raise BadInput(f"ball ({bx}, {by}) is inside the robot at ({cfg.robot_pose[0]}, {cfg.robot_pose[1]})")
+            raise BadInput(f"--ball {bx},{by} is inside the robot at --robot {cfg.robot_pose[0]},{cfg.robot_pose[1]} "
+                           f"(nearer than 0.12 m)")
 
 
 def draw_start(cfg: EpisodeConfig) -> tuple[tuple[float, float, float], tuple[float, float]]:
-    """Robot pose and ball position uniformly inside the field, from the seed."""
+    """Robot pose and ball position uniformly inside the field, from the seed. A position the user
+    gave is used exactly: a drawn robot keeps ball_start_clearance_m from a given ball, a drawn ball
+    from the robot (validate refuses a given pair that overlaps)."""
     rng = np.random.default_rng([cfg.seed, 11])
     f = cfg.field
+    ball = cfg.ball_xy_m
+    clear = cfg.ball_start_clearance_m
+
+    def too_close(r: tuple, b: tuple | None) -> bool:
+        return b is not None and math.hypot(b[0] - r[0], b[1] - r[1]) < clear
+
     robot = cfg.robot_pose
-    if robot is None:
-        rm = cfg.robot_start_margin_m
+    rm = cfg.robot_start_margin_m
+    while robot is None or (cfg.robot_pose is None and too_close(robot, ball)):
         robot = (float(rng.uniform(-f.half_length_m + rm, f.half_length_m - rm)),
                  float(rng.uniform(-f.half_width_m + rm, f.half_width_m - rm)), float(rng.uniform(-math.pi, math.pi)))
-    ball = cfg.ball_xy_m
     bm = cfg.ball_start_margin_m
-    while ball is None or math.hypot(ball[0] - robot[0], ball[1] - robot[1]) < cfg.ball_start_clearance_m:
+    while ball is None or (cfg.ball_xy_m is None and too_close(robot, ball)):
         ball = (float(rng.uniform(-f.half_length_m + bm, f.half_length_m - bm)),
                 float(rng.uniform(-f.half_width_m + bm, f.half_width_m - bm)))
     return robot, ball

@@ -6,6 +6,7 @@ An interrupted evaluation keeps what finished; `resume` skips the episodes alrea
 from __future__ import annotations
 
 import csv
+import io
 import json
 import math
 import sqlite3
@@ -17,7 +18,10 @@ from typing import Callable
 
 import numpy as np
 
+from robotstadium.errors import BadInput
 from robotstadium.experiments.episode_config import EpisodeConfig
+from robotstadium.outputs import atomic_path, write_text
+from robotstadium.seeds import EPISODE_SEED_STRIDE
 
 CSV_FIELDS = ("episode", "seed", "outcome", "scored", "time_to_goal_s", "sim_time_s", "wall_time_s", "falls",
               "get_ups", "ball_moves", "localization_error_m_median", "transition_counts", "start")
@@ -33,7 +37,7 @@ def episode_config(base_seed: int, episode: int, disturb: bool, time_limit_s: fl
     """Episode `episode`'s configuration: `base` (player, settings, margins) with its own seed;
     `disturb` moves the ball and shoves the robot at eval's fixed rates."""
     base = base or EpisodeConfig()
-    return replace(base, seed=base_seed * 100_003 + episode, time_limit_s=time_limit_s, video=False, out_dir=None,
+    return replace(base, seed=base_seed * EPISODE_SEED_STRIDE + episode, time_limit_s=time_limit_s, video=False, out_dir=None,
                    move_ball_every_s=DISTURB_BALL_MOVE_EVERY_S if disturb else base.move_ball_every_s,
                    push_every_s=DISTURB_PUSH_EVERY_S if disturb else base.push_every_s)
 
@@ -51,28 +55,49 @@ def _run_one(args: tuple[int, EpisodeConfig]) -> tuple[int, dict]:
 
 
 class ResultStore:
+    """episodes.sqlite (one row per finished episode, and the wall time of every part of the
+    evaluation: a resumed one reports them all) and episodes.csv, rewritten whole from it."""
+
     def __init__(self, out_dir: Path) -> None:
         out_dir.mkdir(parents=True, exist_ok=True)
-        self.db = sqlite3.connect(out_dir / "episodes.sqlite")
-        self.db.execute("CREATE TABLE IF NOT EXISTS episodes (episode INTEGER PRIMARY KEY, seed INTEGER, summary TEXT)")
-        self.db.commit()
+        path = out_dir / "episodes.sqlite"
+        try:
+            self.db = sqlite3.connect(path)
+            self.db.execute("CREATE TABLE IF NOT EXISTS episodes (episode INTEGER PRIMARY KEY, seed INTEGER, summary TEXT)")
+            self.db.execute("CREATE TABLE IF NOT EXISTS parts (part INTEGER PRIMARY KEY, wall_time_s REAL)")
+            self.db.commit()
+        except sqlite3.DatabaseError as exc:
+            raise BadInput(f"--out {out_dir}: {path.name} is not an SQLite database of episodes ({exc})") from None
         self.csv_path = out_dir / "episodes.csv"
+        self.part = self.db.execute("SELECT COALESCE(MAX(part), -1) + 1 FROM parts").fetchone()[0]
 
     def done(self) -> dict[int, dict]:
         return {e: json.loads(s) for e, s in self.db.execute("SELECT episode, summary FROM episodes")}
 
+    def earlier_wall_time_s(self) -> float:
+        """The wall time of the parts before this one (0 for a fresh evaluation)."""
+        return float(self.db.execute("SELECT COALESCE(SUM(wall_time_s), 0) FROM parts WHERE part < ?",
+                                     (self.part,)).fetchone()[0])
+
+    def record_wall_time(self, wall_time_s: float) -> None:
+        self.db.execute("INSERT OR REPLACE INTO parts VALUES (?, ?)", (self.part, wall_time_s))
+        self.db.commit()
+
     def add(self, episode: int, summary: dict) -> None:
         self.db.execute("INSERT OR REPLACE INTO episodes VALUES (?, ?, ?)", (episode, summary.get("seed"), json.dumps(summary)))
         self.db.commit()
-        new = not self.csv_path.exists()
-        with open(self.csv_path, "a", newline="") as fh:
-            w = csv.DictWriter(fh, CSV_FIELDS, extrasaction="ignore")
-            if new:
-                w.writeheader()
+        self.write_csv()
+
+    def write_csv(self) -> None:
+        rows = io.StringIO()
+        w = csv.DictWriter(rows, CSV_FIELDS, extrasaction="ignore")
+        w.writeheader()
+        for episode, summary in sorted(self.done().items()):
             row = dict(summary, episode=episode)
             row["transition_counts"] = json.dumps(summary.get("transition_counts", {}))
             row["start"] = json.dumps(summary.get("start", {}))
             w.writerow(row)
+        write_text(self.csv_path, rows.getvalue())
 
 
 def evaluate(episodes: int, jobs: int, seed: int, disturb: bool, out_dir: Path, resume: bool, time_limit_s: float,
@@ -81,25 +106,26 @@ def evaluate(episodes: int, jobs: int, seed: int, disturb: bool, out_dir: Path, 
     wall0 = time.perf_counter()
     store = ResultStore(out_dir)
     results = store.done() if resume else {}
-    if not resume and results == {} and store.csv_path.exists():
-        store.csv_path.unlink()
     todo = [(e, episode_config(seed, e, disturb, time_limit_s, base)) for e in range(episodes) if e not in results]
     for e, s in results.items():
         if on_result:
             on_result(e, s)
-    if todo:
-        with ProcessPoolExecutor(max_workers=jobs) as pool:
-            pending = {pool.submit(_run_one, item) for item in todo}
-            while pending:
-                finished, pending = wait(pending, return_when=FIRST_COMPLETED)
-                for fut in finished:
-                    e, summary = fut.result()
-                    store.add(e, summary)
-                    results[e] = summary
-                    if on_result:
-                        on_result(e, summary)
-    wall = time.perf_counter() - wall0
-    return aggregate([results[e] for e in sorted(results) if e < episodes], wall)
+    try:
+        if todo:
+            with ProcessPoolExecutor(max_workers=jobs) as pool:
+                pending = {pool.submit(_run_one, item) for item in todo}
+                while pending:
+                    finished, pending = wait(pending, return_when=FIRST_COMPLETED)
+                    for fut in finished:
+                        e, summary = fut.result()
+                        store.add(e, summary)
+                        results[e] = summary
+                        if on_result:
+                            on_result(e, summary)
+    finally:  # an interrupted part counts too: the resumed evaluation reports all parts' time
+        store.record_wall_time(time.perf_counter() - wall0)
+    wall = store.earlier_wall_time_s() + time.perf_counter() - wall0
+    return aggregate([results[e] for e in sorted(results) if e < episodes], wall) | {"parts": store.part + 1}
 
 
 def aggregate(summaries: list[dict], wall_time_s: float) -> dict:
@@ -143,7 +169,8 @@ def save_plots(out_dir: Path, summaries: list[dict]) -> list[Path]:
     b.set_title("time to goal")
     fig.tight_layout()
     path = out_dir / "evaluation.png"
-    fig.savefig(path, dpi=100)
+    with atomic_path(path) as tmp:
+        fig.savefig(tmp, dpi=100)
     plt.close(fig)
     return [path]
 

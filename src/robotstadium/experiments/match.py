@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import json
 import math
+import os
 import time
 from dataclasses import dataclass, replace
 from pathlib import Path
@@ -26,6 +27,7 @@ from robotstadium.experiments.brains import BrainPool
 from robotstadium.experiments.external_gc import ExternalGameController, ExternalGcConfig, GameControllerLost
 from robotstadium.experiments.match_metrics import LocalizationErrors
 from robotstadium.experiments.match_watch import MatchWatch, WatchConfig
+from robotstadium.outputs import partial_name, write_json
 from robotstadium.replay.minds import MindProbe
 from robotstadium.stadium.simulation import Placement, Simulation, StadiumConfig
 
@@ -170,7 +172,7 @@ def run_match(cfg: MatchConfig, on_tick: Callable[[float, list[int]], None] | No
     events_file = None
     if out:
         out.mkdir(parents=True, exist_ok=True)
-        events_file = open(out / "events.jsonl", "w", buffering=1)
+        events_file = open(partial_name(out / "events.jsonl"), "w", buffering=1)
     watch = MatchWatch(out, sim, replace(cfg.watch, video=cfg.video),
                        [f"{('c', 'm')[r // cfg.players_per_team]}{r % cfg.players_per_team + 1}" for r in range(n)])
     brains = BrainPool(build_guarded, descriptions, cfg.brain_processes,
@@ -218,6 +220,9 @@ def run_match(cfg: MatchConfig, on_tick: Callable[[float, list[int]], None] | No
             if on_tick:
                 on_tick(sim.time_s, referee.score)
         completed = interrupted is None
+    except KeyboardInterrupt:  # Ctrl-C or a kill: the summary says so, what was written stays
+        interrupted = f"interrupted by Ctrl-C or a kill (at {sim.time_s:.1f} s simulated)"
+        raise
     finally:
         player_errors = _errors(brains)
         brains.close()
@@ -229,6 +234,7 @@ def run_match(cfg: MatchConfig, on_tick: Callable[[float, list[int]], None] | No
                 events_file.write(json.dumps(e.to_json()) + "\n")
         if events_file:
             events_file.close()
+            os.replace(events_file.name, out / "events.jsonl")
         summary = _summary(referee, sim, wall0, n, completed, counters)
         summary["falls_by_state"] = dict(falls.by_state)
         summary["falls"] = falls.falls
@@ -243,6 +249,7 @@ def run_match(cfg: MatchConfig, on_tick: Callable[[float, list[int]], None] | No
         summary["players"] = {"team_a": cfg.teams[0], "team_b": cfg.teams[1]}
         summary["player_errors"] = {str(r): e for r, e in enumerate(player_errors) if e is not None}
         summary["interrupted"] = interrupted
+        summary["outcome"] = "completed" if summary["completed"] else "interrupted" if interrupted else "stopped"
         summary["teams"] = list(cfg.teams)
         summary["gamecontroller"] = gc.summary() if gc is not None else {"mode": "builtin"}
         summary["wall_time_by_part_s"] = {k: round(v, 1) for k, v in spent.items()}
@@ -252,7 +259,7 @@ def run_match(cfg: MatchConfig, on_tick: Callable[[float, list[int]], None] | No
         summary["cpu_time_s"] = round(time.process_time() - cpu0, 2)
         summary["rtf_cpu"] = round(sim.time_s / summary["cpu_time_s"], 3) if summary["cpu_time_s"] > 0 else None
         if out:
-            (out / "summary.json").write_text(json.dumps(summary, indent=2) + "\n")
+            write_json(out / "summary.json", summary)
             _write_score(out, referee, sim, wall0)
     return summary
 
@@ -265,8 +272,7 @@ def _errors(brains: BrainPool) -> list:
 
 
 def _write_score(out: Path, referee: Referee, sim, wall0: float) -> None:
-    (out / "score.json").write_text(json.dumps({"score": referee.score, "goals": referee.goals,
-                                                "sim_time_s": round(sim.time_s, 2)}) + "\n")
+    write_json(out / "score.json", {"score": referee.score, "goals": referee.goals, "sim_time_s": round(sim.time_s, 2)})
 
 
 def _summary(referee: Referee, sim, wall0: float, n: int, completed: bool, counters: dict) -> dict:

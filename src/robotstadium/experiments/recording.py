@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import json
 import math
+import os
 from pathlib import Path
 
 import cv2
@@ -13,6 +14,7 @@ import numpy as np
 from robotstadium.behavior.roles import state_colours
 from robotstadium.experiments.video import Panel, VideoConfig, VideoWriter
 from robotstadium.field import FieldConfig
+from robotstadium.outputs import atomic_path, partial_name, write_json
 from robotstadium.replay.minds import MindProbe
 
 #: how often the path of the field plot is sampled (per simulated second)
@@ -80,7 +82,7 @@ class EpisodeRecorder:
         if self.out_dir is None:
             return
         self.out_dir.mkdir(parents=True, exist_ok=True)
-        self._trace = open(self.out_dir / "trace.jsonl", "w", buffering=1)
+        self._trace = open(partial_name(self.out_dir / "trace.jsonl"), "w", buffering=1)
 
     def _start(self, sim) -> None:
         """The video, replay and viewer need the stadium's model: opened at the first tick."""
@@ -168,8 +170,9 @@ class EpisodeRecorder:
             return
         if self._trace:
             self._trace.close()
+            os.replace(self._trace.name, self.out_dir / "trace.jsonl")
             self._trace = None
-        (self.out_dir / "summary.json").write_text(json.dumps(summary, indent=2) + "\n")
+        write_json(self.out_dir / "summary.json", summary)
         if self.path:
             plot_field(self.out_dir / "field.png", self.path, self.field, summary)
 
@@ -207,5 +210,6 @@ def plot_field(path: Path, samples: list[tuple], f: FieldConfig, summary: dict) 
     ax.legend(loc="upper left", fontsize=6, ncol=2, framealpha=0.7)
     ax.set_title(f"outcome {summary.get('outcome')}  t={summary.get('sim_time_s')} s  seed {summary.get('seed')}")
     fig.tight_layout()
-    fig.savefig(path, dpi=100)
+    with atomic_path(path) as tmp:
+        fig.savefig(tmp, dpi=100)
     plt.close(fig)

@@ -20,6 +20,9 @@ from typing import Callable
 import numpy as np
 from scipy import stats
 
+from robotstadium.errors import BadInput
+from robotstadium.outputs import write_json
+
 
 @dataclass(frozen=True)
 class TournamentConfig:
@@ -56,10 +59,14 @@ def _play(args: tuple[TournamentConfig, int]) -> tuple[int, dict]:
 class TournamentStore:
     def __init__(self, out_dir: Path) -> None:
         out_dir.mkdir(parents=True, exist_ok=True)
-        self.db = sqlite3.connect(out_dir / "tournament.sqlite")
-        self.db.execute("CREATE TABLE IF NOT EXISTS matches (match INTEGER PRIMARY KEY, seed INTEGER, cyan TEXT, "
-                        "magenta TEXT, cyan_goals INTEGER, magenta_goals INTEGER, completed INTEGER, summary TEXT)")
-        self.db.commit()
+        path = out_dir / "tournament.sqlite"
+        try:
+            self.db = sqlite3.connect(path)
+            self.db.execute("CREATE TABLE IF NOT EXISTS matches (match INTEGER PRIMARY KEY, seed INTEGER, cyan TEXT, "
+                            "magenta TEXT, cyan_goals INTEGER, magenta_goals INTEGER, completed INTEGER, summary TEXT)")
+            self.db.commit()
+        except sqlite3.DatabaseError as exc:
+            raise BadInput(f"--out {out_dir}: {path.name} is not an SQLite database of matches ({exc})") from None
 
     def add(self, k: int, seed: int, teams: tuple[str, str], summary: dict) -> None:
         score = summary["score"]
@@ -123,7 +130,7 @@ def run_tournament(cfg: TournamentConfig, on_result: Callable[[int, dict], None]
            **table(results, cfg.team_a, cfg.team_b),
            "incomplete_matches": sum(1 for r in results if not r["completed"]),
            "results": results}
-    (cfg.out_dir / "tournament.json").write_text(json.dumps(out, indent=2) + "\n")
+    write_json(cfg.out_dir / "tournament.json", out)
     return out
 
 

@@ -5,8 +5,13 @@ from __future__ import annotations
 import json
 import math
 from pathlib import Path
+from typing import Optional
 
 import typer
+
+from robotstadium.config.options import OVERWRITE_OPTION
+from robotstadium.outputs import check_folder, default_folder, prepare_folder
+from robotstadium.seeds import check_seed
 
 from robotstadium.errors import fail as _fail
 from robotstadium.errors import report_bad_input_in
@@ -21,14 +26,21 @@ def tournament(
     half_s: float = typer.Option(120.0, "--half-s", help="length of each half (simulated seconds)"),
     jobs: int = typer.Option(1, "--jobs", help="matches played at once, one process each"),
     seed: int = typer.Option(0, "--seed", help="match k plays seed + k"),
-    out: Path = typer.Option(Path("runs/tournament"), "--out", help="folder for the SQLite results and each match"),
-    resume: bool = typer.Option(False, "--resume", help="play only the matches not yet stored in --out"),
+    out: Optional[Path] = typer.Option(None, "--out", help="folder for the SQLite results and each match "
+                                       "(default runs/tournament-<time>-<suffix>)"),
+    resume: bool = typer.Option(False, "--resume", help="play only the matches not yet stored in --out (the same "
+                                "teams, seed, half length and number of matches)"),
+    overwrite: bool = OVERWRITE_OPTION,
     json_out: bool = typer.Option(False, "--json"),
 ) -> None:
     """Seeded matches between two teams: wins, draws, goals, a 95 % interval of the goal difference."""
     from robotstadium.experiments.commands import check_player_spec
     from robotstadium.player_interface import PlayerContext
 
+    if resume and out is None:
+        _fail("--resume needs --out, the folder of the tournament to go on with")
+    out = check_folder(out or default_folder("tournament"))
+    check_seed(seed)
     if not 1 <= matches <= 1000:
         _fail(f"--matches must be 1..1000, got {matches}")
     for option, name in (("--team-a", team_a), ("--team-b", team_b)):
@@ -37,8 +49,8 @@ def tournament(
         _fail(f"--half-s must be in [1, 3600], got {half_s}")
     if not 1 <= jobs <= 16:
         _fail(f"--jobs must be 1..16, got {jobs}")
-    if out.exists() and not out.is_dir():
-        _fail(f"--out {out} exists and is not a folder")
+    prepare_folder(out, overwrite=overwrite, resume=resume, manifest={
+        "command": "tournament", "matches": matches, "team_a": team_a, "team_b": team_b, "half_s": half_s, "seed": seed})
     from robotstadium.experiments.tournament import TournamentConfig, pairing, run_tournament
 
     cfg = TournamentConfig(matches=matches, team_a=team_a, team_b=team_b, half_s=half_s, jobs=jobs, seed=seed, out_dir=out)

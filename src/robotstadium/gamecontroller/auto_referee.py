@@ -18,6 +18,9 @@ from dataclasses import dataclass
 AUTO_REFEREE_PORT = 8750
 
 
+#: an answer line is a few dozen bytes: more without a line end is not the GameController
+MAX_ANSWER_BYTES = 65536
+
 class GameControllerUnavailable(RuntimeError):
     """No GameController answers at the address given (at the start)."""
 
@@ -117,6 +120,8 @@ class AutoRefereeLink:
             if not chunk:
                 raise GameControllerLost("the GameController closed the connection")
             self._buffer += chunk
+            if len(self._buffer) > MAX_ANSWER_BYTES and b"\n" not in self._buffer:
+                raise GameControllerLost(f"the GameController sent more than {MAX_ANSWER_BYTES} bytes without a line end")
         *lines, self._buffer = self._buffer.split(b"\n")
         for raw in lines:
             number_text, _, answer = raw.decode("ascii", "replace").strip().partition(":")

@@ -30,6 +30,9 @@ SPL_PACKET_SIZE_BYTES = 118
 SPL_MAX_PLAYERS = 20
 SPL_TEAM_INFO_BYTES = 50
 
+#: the longest packet of the three kinds: a file or datagram longer than this is none of them
+MAX_PACKET_SIZE_BYTES = max(HL_PACKET_SIZE_BYTES, RETURN_PACKET_SIZE_BYTES, SPL_PACKET_SIZE_BYTES)
+
 # --- ports -------------------------------------------------------------------------------------
 GAMECONTROLLER_DATA_PORT = 3838  # the GameController sends here
 GAMECONTROLLER_RETURN_PORT = 3939  # the robots answer here

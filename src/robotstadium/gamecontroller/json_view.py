@@ -25,6 +25,9 @@ AnyPacket = GameControlData | SplGameControlData | ReturnData
 
 def decode_any_packet(data: bytes) -> AnyPacket:
     """Whichever of the three packet kinds `data` is; PacketError (with the reason) if none."""
+    if not isinstance(data, (bytes, bytearray, memoryview)):
+        raise PacketError("not_bytes", f"expected bytes, got {type(data).__name__}")
+    data = bytes(data)
     if data[:4] == RETURN_HEADER:
         return decode_return_data(data)
     try:

@@ -14,9 +14,13 @@ import math
 import sys
 import time
 from pathlib import Path
-from typing import Callable
+from typing import Callable, Optional
 
 import typer
+
+from robotstadium.config.options import OVERWRITE_OPTION
+from robotstadium.outputs import check_folder, default_folder, prepare_folder, write_json
+from robotstadium.seeds import check_seed
 
 Section = Callable[[Path | None, int, int, Callable[[str], None]], dict]
 
@@ -79,13 +83,16 @@ def _clean(value):
 
 
 def motion_bench(
-    out: Path = typer.Option(Path("runs/motion-bench"), "--out", help="folder for the MP4s"),
+    out: Optional[Path] = typer.Option(None, "--out", help="folder for the MP4s (default runs/motion-bench-<time>-<suffix>)"),
+    overwrite: bool = OVERWRITE_OPTION,
     trials: int = typer.Option(20, "--trials", help="straight 2 m walks (each with its own perturbed model)"),
     seed: int = typer.Option(0, "--seed"),
     sections: str = typer.Option(",".join(BENCH_SECTIONS), "--sections", help="comma-separated: " + ", ".join(BENCH_SECTIONS)),
     as_json: bool = typer.Option(False, "--json", help="print the figures as one JSON object on the last line"),
 ) -> None:
     """Seeded walk, turn, kick, get-up and fall-detection trials in the stadium, through the motors."""
+    out = check_folder(out or default_folder("motion-bench"))
+    check_seed(seed)
     if not 1 <= trials <= 1000:
         typer.echo(f"error: --trials must be 1..1000, got {trials}", err=True)
         raise typer.Exit(2)
@@ -94,7 +101,7 @@ def motion_bench(
     if unknown or not chosen:
         typer.echo(f"error: unknown section(s) {unknown or sections!r}; known: {', '.join(BENCH_SECTIONS)}", err=True)
         raise typer.Exit(2)
-    out.mkdir(parents=True, exist_ok=True)
+    prepare_folder(out, overwrite=overwrite)
 
     def log(message: str) -> None:
         print(message, file=sys.stderr if as_json else sys.stdout, flush=True)
@@ -106,7 +113,7 @@ def motion_bench(
         result.update(figures)
         log(f"section {name}: {time.time() - started:.0f} s wall")
         # Written as it goes, so that a long bench leaves its figures even when interrupted.
-        (out / "motion_bench.json").write_text(json.dumps({k: _clean(v) for k, v in result.items()}, indent=2))
+        write_json(out / "motion_bench.json", {k: _clean(v) for k, v in result.items()})
     result = {k: _clean(v) for k, v in result.items()}
     if as_json:
         print(json.dumps(result))

@@ -5,8 +5,14 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
+from typing import Optional
+
 import numpy as np
 import typer
+
+from robotstadium.config.options import OVERWRITE_OPTION
+from robotstadium.outputs import atomic_path, check_file, check_folder, default_folder, prepare_folder, write_json
+from robotstadium.seeds import check_seed
 
 
 def _error(message: str) -> None:
@@ -27,6 +33,7 @@ def _progress(total: int, label: str):
 
 def calibrate_command(
     out: Path = typer.Option(None, "--out", help="table file to write (default: the package's colour_table.npz)"),
+    overwrite: bool = typer.Option(False, "--overwrite", help="--out may name an existing table: replace it"),
     images: int = typer.Option(400, "--images", help="rendered images to calibrate on"),
     seed: int = typer.Option(1, "--seed", help="seed of the scenes"),
     robots: int = typer.Option(6, "--robots", help="robots in the scenes (markers of both teams), 1-6"),
@@ -40,15 +47,19 @@ def calibrate_command(
         _error(f"--images must be at least 1, got {images}")
     if not 1 <= robots <= 6:
         _error(f"--robots must be 1..6, got {robots}")
-    target = Path(out) if out is not None else ct.default_table_path()
-    if target.exists() and target.is_dir():
-        _error(f"--out {target} is a directory; give a file name such as {target / 'colour_table.npz'}")
+    check_seed(seed)
+    target = check_file(Path(out) if out is not None else ct.default_table_path())
+    if out is not None and target.suffix != ".npz":
+        _error(f"--out {target}: a colour table's file name ends in .npz")
+    if out is not None and target.exists() and not overwrite:
+        _error(f"--out {target} exists; give --overwrite to replace it, or another file name")
     config = cal.CalibrationConfig(images=images, seed=seed, robots=robots)
     progress, advance = _progress(images, "calibrating")
     with progress:
         counts = cal.collect_counts(config, advance)
     table = ct.table_from_counts(counts, min_count=config.min_count, min_share=config.min_share)
-    table.save(target)
+    with atomic_path(target) as tmp:
+        table.save(tmp)
     recall = cal.pixel_accuracy(table, counts)
     summary = {"out": str(target), "images": images, "seed": seed, "pixel_recall": recall}
     typer.echo(f"colour table written to {target} ({images} images)")
@@ -59,7 +70,9 @@ def calibrate_command(
 
 
 def perception_bench_command(
-    out: Path = typer.Option(Path("runs/perception-bench"), "--out", help="folder for results and pictures"),
+    out: Optional[Path] = typer.Option(None, "--out", help="folder for results and pictures "
+                                       "(default runs/perception-bench-<time>-<suffix>)"),
+    overwrite: bool = OVERWRITE_OPTION,
     samples: int = typer.Option(200, "--samples", help="seeded robot poses and head angles"),
     seed: int = typer.Option(0, "--seed"),
     table: Path = typer.Option(None, "--table", help="colour table file (default: the committed one)"),
@@ -83,13 +96,13 @@ def perception_bench_command(
         _error(f"--robot-samples must be 0 or more, got {robot_samples}")
     if not 0.0 <= pixel_noise <= 64.0:
         _error(f"--pixel-noise must be in [0, 64], got {pixel_noise}")
-    if out.exists() and not out.is_dir():
-        _error(f"--out {out} exists and is not a folder")
+    out = check_folder(out or default_folder("perception-bench"))
+    check_seed(seed)
     try:
         colour_table = ct.load_table(table) if table is not None else ct.load_default_table()
     except ct.ColourTableError as exc:
         _error(str(exc))
-    out.mkdir(parents=True, exist_ok=True)
+    prepare_folder(out, overwrite=overwrite)
     progress, advance = _progress(samples + walks, "perception bench")
     config = bench.BenchConfig(samples=samples, seed=seed, pictures=pictures, walks=walks, pixel_noise_std=pixel_noise,
                                robot_samples=robot_samples)
@@ -104,7 +117,9 @@ def perception_bench_command(
 
 
 def perception_view_command(
-    out: Path = typer.Option(Path("runs/perception-view"), "--out", help="folder for the picture and percepts"),
+    out: Optional[Path] = typer.Option(None, "--out", help="folder for the picture and percepts "
+                                       "(default runs/perception-view-<time>-<suffix>)"),
+    overwrite: bool = OVERWRITE_OPTION,
     x: float = typer.Option(0.0, "--x", help="robot x (m)"),
     y: float = typer.Option(0.0, "--y", help="robot y (m)"),
     theta_deg: float = typer.Option(0.0, "--theta-deg", help="robot heading (deg)"),
@@ -126,6 +141,7 @@ def perception_view_command(
     from robotstadium.representations import CameraImage, SensorFrame
     from robotstadium.tools.perception_scoring import write_picture
 
+    out = check_folder(out or default_folder("perception-view"))
     if camera not in nao.CAMERA_NAMES:
         _error(f"--camera must be one of {', '.join(nao.CAMERA_NAMES)}, got {camera!r}")
     q = STAND_POSE_RAD.copy()
@@ -133,7 +149,7 @@ def perception_view_command(
     bad = (q < nao.JOINT_LOWER_RAD) | (q > nao.JOINT_UPPER_RAD)
     if bad.any():
         name = nao.JOINT_NAMES[int(np.flatnonzero(bad)[0])]
-        _error(f"{name} angle is outside its limits")
+        _error(f"{name} angle is outside its limits (--yaw-deg {yaw_deg}, --pitch-deg {pitch_deg})")
     from robotstadium.stadium.simulation import Placement, Simulation
 
     sim = Simulation()
@@ -141,15 +157,16 @@ def perception_view_command(
         sim.reset(seed=0, placements=[Placement(x, y, math.radians(theta_deg))], ball_xy_m=(ball_x, ball_y), joint_angles_rad=q)
     except ValueError as exc:
         _error(str(exc))
+    prepare_folder(out, overwrite=overwrite)
     me = sim.truth().robots[0]
     image = CameraImage(camera, sim.render_camera(0, camera), 0.0, q)
     frame = SensorFrame(0.0, q, np.array([0.0, 0.0, 9.81]), np.zeros(3), me.roll_rad, me.pitch_rad, np.zeros(8), {camera: image})
     result = perceive_image(image, frame, ct.load_default_table())
-    out.mkdir(parents=True, exist_ok=True)
-    write_picture(out / "perception.png", image.pixels_rgb, result)
+    with atomic_path(out / "perception.png") as tmp:
+        write_picture(tmp, image.pixels_rgb, result)
     percepts = dataclasses.asdict(dataclasses.replace(result.percepts, view=None))  # a camera pose is no JSON
     percepts.pop("view")
-    (out / "percepts.json").write_text(json.dumps(percepts, indent=2))
+    write_json(out / "percepts.json", percepts)
     p = result.percepts
     typer.echo(f"posts {[(q.colour, q.side, round(q.distance_m or 0, 2)) for q in p.posts]}  beacons {[b.name for b in p.beacons]}  "
                f"ball {None if p.ball is None else (round(p.ball.x_m, 3), round(p.ball.y_m, 3))}  -> {out / 'perception.png'}")
