@@ -28,6 +28,7 @@ def _register() -> None:
         "robotstadium.replay.commands",
         "robotstadium.tools.env_bench_commands",
         "robotstadium.experiments.tournament_commands",
+        "robotstadium.tools.faults_bench_commands",
     ):
         try:
             mod = __import__(module, fromlist=["register"])

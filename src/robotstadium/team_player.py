@@ -23,6 +23,7 @@ from robotstadium.behavior.roles import ROLES
 from robotstadium.behavior.set_piece import SetPieceConfig, at_spot, defender_spot, taker_spot
 from robotstadium.behavior.walk_control import WalkControlConfig, walk_velocities
 from robotstadium.field import DEFAULT_FIELD, FieldConfig
+from robotstadium.gamecontroller import relay
 from robotstadium.gamecontroller.constants import ReturnMessage
 from robotstadium.gamecontroller.game_state_layer import GameStateBehavior, GameStateLayerConfig, KickOffPositions
 from robotstadium.gamecontroller.team_message import RoleIntent, TeamMessage, TeamMessageReceiver, encode_team_message
@@ -76,6 +77,9 @@ class TeamPlayerConfig:
     #: False: the paper's field player on every robot (no goalkeeper, no striker/supporter split),
     #: under the same game-state layer; the team a tournament plays the roles against
     roles_enabled: bool = True
+    #: forward every GameController packet heard to the teammates: with half the packets lost, a
+    #: robot alone missed four in a row (2 s) about once in 16 state changes
+    relay_gamecontroller_packets: bool = True
     #: no glance away while the ball is nearer than this (the striker is about to kick)
     glance_ball_beyond_m: float = 1.0
 
@@ -112,6 +116,7 @@ class TeamPlayer(Player):
         self.decision = None
         self._new_automata(0.0)
         self._next_message_s = 0.0
+        self._relays: list[bytes] = []  # packets heard since the last tick, for the teammates
         self._sequence = 0
         self._my_id = 1_000_000  # the automata count their own request ids from 0
         self._last_sent: MotionRequest | None = None
@@ -180,7 +185,11 @@ class TeamPlayer(Player):
 
     def _decide(self, frame: SensorFrame, inputs: BehaviorInputs) -> MotionRequest:
         t = frame.time_s
-        self.tracker.feed_many(frame.received, t)
+        for datagram in frame.received:
+            if self.tracker.feed(datagram, t) and self.team_config.relay_gamecontroller_packets \
+                    and self.team_config.players_per_team > 1:
+                self._relays.append(relay.wrap(datagram))
+        self.tracker.feed_many([p for p in map(relay.unwrap, frame.received) if p is not None], t)
         self.mates.feed_many(frame.received, t)
         game = self.tracker.state(t)
         self.decision = decision = self.layer.decide(game, t)
@@ -339,6 +348,8 @@ class TeamPlayer(Player):
         due = self.tracker.return_packet_due(t, self._return_message(t))
         if due is not None:
             out.append(due)
+        out.extend(self._relays)
+        self._relays = []
         if t + 1e-9 >= self._next_message_s:
             self._next_message_s = t + self.team_config.team_message_interval_s
             self._sequence = (self._sequence + 1) % 256

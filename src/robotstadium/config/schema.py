@@ -38,6 +38,10 @@ BOUNDS: dict[str, dict[str, float]] = {
     "match.players_per_team": {"ge": 1, "le": 3},
     "match.camera_fps": {"ge": 1.0, "le": 30.0},
     "match.brain_processes": {"ge": 0, "le": 5},
+    "faults.camera_blackout_every_s": {"gt": 0.0},
+    "faults.image_noise_std_levels": {"ge": 0.0, "le": 128.0},
+    "faults.gc_loss_burst_packets": {"ge": 0.0},
+    "faults.team_loss_burst_packets": {"ge": 0.0},
 }
 
 

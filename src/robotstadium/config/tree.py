@@ -7,6 +7,7 @@
     motion.walk           WalkConfig;  motion.kicks: where each kick wants the ball
     experiment            the episode (run, eval): EpisodeConfig's tunable fields, and disturb
     match                 MatchSettings, and match.referee (RefereeConfig)
+    faults                FaultsConfig: what goes wrong between the stadium and the players
 
 No default is written here: each section is its stage's dataclass, or a dataclass generated from
 one (ExperimentSettings from EpisodeConfig, RefereeSettings from RefereeConfig), so a default has
@@ -23,6 +24,7 @@ from typing import Any
 from robotstadium.experiments.episode_config import EpisodeConfig
 from robotstadium.experiments.match_settings import MATCH_DEFAULTS, MatchSettings
 from robotstadium.experiments.referee import RefereeConfig
+from robotstadium.faults.config import NO_FAULTS, FaultsConfig, check_faults
 from robotstadium.config.schema import SHARED_TYPES
 from robotstadium.field import DEFAULT_FIELD, FieldConfig
 from robotstadium.perception.providers import PerceptionConfig
@@ -56,7 +58,7 @@ def _derived(name: str, source: Any, exclude: set[str], extra: list[tuple] = (),
 ExperimentSettings = _derived(
     "ExperimentSettings", EpisodeConfig(),
     exclude={"robot_pose", "ball_xy_m", "video", "video_config", "record", "viewer", "out_dir", "field",
-             "player_settings", "configuration"},
+             "player_settings", "configuration", "faults"},
     extra=[("disturb", bool, field(default=False))],
     doc="EpisodeConfig's tunable fields (same names, same defaults) and eval's disturb.")
 
@@ -79,8 +81,10 @@ class Configuration:
     motion: MotionSettings = _default(DEFAULT_PLAYER_SETTINGS.motion)
     experiment: ExperimentSettings = _default(ExperimentSettings())  # type: ignore[valid-type]
     match: MatchSection = _default(MatchSection())  # type: ignore[valid-type]
+    faults: FaultsConfig = _default(NO_FAULTS)
 
     def __post_init__(self) -> None:
+        check_faults(self.faults)
         for f in dataclasses.fields(self):
             if f.name != "field":
                 object.__setattr__(self, f.name, share(getattr(self, f.name), self.field))
@@ -97,7 +101,7 @@ class Configuration:
         `run` gives what is per run (robot_pose, ball_xy_m, video, out_dir)."""
         shared = {f.name: getattr(self.experiment, f.name) for f in dataclasses.fields(EpisodeConfig)
                   if hasattr(self.experiment, f.name)}
-        return EpisodeConfig(**shared, field=self.field, player_settings=self.player_settings, **run)
+        return EpisodeConfig(**shared, field=self.field, player_settings=self.player_settings, faults=self.faults, **run)
 
     def referee(self) -> RefereeConfig:
         r = self.match.referee

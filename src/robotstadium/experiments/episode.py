@@ -17,6 +17,7 @@ from robotstadium.behavior.roles import ROLES
 from robotstadium.experiments.episode_config import EpisodeConfig, draw_start, validate
 from robotstadium.experiments.episode_rules import EpisodeRules
 from robotstadium.experiments.recording import EpisodeRecorder
+from robotstadium.faults import FaultInjector
 from robotstadium.player_interface import PlayerContext
 from robotstadium.player_registry import build_player
 from robotstadium.stadium.simulation import Placement, Simulation, StadiumConfig
@@ -40,7 +41,9 @@ def run_episode(cfg: EpisodeConfig, player_factory: Callable | None = None,
     wall0 = time.perf_counter()
     robot, ball = draw_start(cfg)
     sim = Simulation(StadiumConfig(world=WorldConfig(field=cfg.field)))
-    frames = sim.reset(cfg.seed, [Placement(*robot, lying=cfg.start_fallen)], ball_xy_m=ball)
+    faults = FaultInjector(cfg.faults, cfg.seed, 1)
+    frames = faults.frames(sim.reset(cfg.seed, [Placement(*robot, lying=cfg.start_fallen)], ball_xy_m=ball))
+    faults.weaken(sim)
     player = player_factory() if player_factory is not None else build_player(cfg.player, episode_context(cfg))
     recorder = EpisodeRecorder(cfg.out_dir, video=cfg.video, field=cfg.field, record=cfg.record, viewer=cfg.viewer,
                                video_config=cfg.video_config)
@@ -56,7 +59,7 @@ def run_episode(cfg: EpisodeConfig, player_factory: Callable | None = None,
                 rules.outcome, error = "error", f"{type(exc).__name__}: {exc}"
                 recorder.event("player_error", sim.time_s, {"error": error})
                 break
-            frames = sim.step([command])
+            frames = faults.frames(sim.step([command]))
             truth = sim.truth()
             t = sim.time_s
             if rules.after_step(sim, truth):
@@ -99,6 +102,8 @@ def run_episode(cfg: EpisodeConfig, player_factory: Callable | None = None,
         }
         if error is not None:
             summary["error"] = error
+        if cfg.faults.active:
+            summary["faults"] = faults.summary()
         summary.update(cfg.configuration or {})
         recorder.close(summary)
     return summary

@@ -15,6 +15,7 @@ import numpy as np
 
 from robotstadium.errors import BadInput
 from robotstadium.experiments.video import VideoConfig, validate_video
+from robotstadium.faults.config import NO_FAULTS, FaultsConfig
 from robotstadium.field import DEFAULT_FIELD, FieldConfig, GoalColour
 
 
@@ -50,6 +51,8 @@ class EpisodeConfig:
     player: str = "paper"
     #: the player's configuration (player_settings.PlayerSettings; None: the defaults)
     player_settings: object | None = None
+    #: what goes wrong between the stadium and the player (the configuration's faults section)
+    faults: FaultsConfig = NO_FAULTS
     #: the effective configuration tree (config/) as plain data, recorded in the summary with its hash
     configuration: dict | None = dc_field(default=None, compare=False)
 

@@ -12,7 +12,7 @@ import math
 import sqlite3
 import time
 from dataclasses import replace
-from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
+from concurrent.futures import FIRST_COMPLETED, wait
 from pathlib import Path
 from typing import Callable
 
@@ -21,6 +21,7 @@ import numpy as np
 from robotstadium.errors import BadInput
 from robotstadium.experiments.episode_config import EpisodeConfig
 from robotstadium.outputs import atomic_path, write_text
+from robotstadium.pools import process_pool
 from robotstadium.seeds import EPISODE_SEED_STRIDE
 
 CSV_FIELDS = ("episode", "seed", "outcome", "scored", "time_to_goal_s", "sim_time_s", "wall_time_s", "falls",
@@ -112,7 +113,7 @@ def evaluate(episodes: int, jobs: int, seed: int, disturb: bool, out_dir: Path, 
             on_result(e, s)
     try:
         if todo:
-            with ProcessPoolExecutor(max_workers=jobs) as pool:
+            with process_pool(jobs) as pool:
                 pending = {pool.submit(_run_one, item) for item in todo}
                 while pending:
                     finished, pending = wait(pending, return_when=FIRST_COMPLETED)

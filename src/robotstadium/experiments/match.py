@@ -20,14 +20,16 @@ from typing import Callable
 from robotstadium import team_setup
 from robotstadium.experiments.match_settings import MATCH_DEFAULTS
 from robotstadium.experiments.referee import Referee, RefereeConfig
-from robotstadium.gamecontroller.constants import RETURN_HEADER
+from robotstadium.faults import NO_FAULTS, FaultInjector, FaultsConfig
+from robotstadium.gamecontroller.constants import RETURN_HEADER, GameState
 from robotstadium.gamecontroller.sender import MatchSetup
+from robotstadium.gamecontroller.relay import RELAY_HEADER
 from robotstadium.gamecontroller.team_message import TEAM_MESSAGE_HEADER
 from robotstadium.experiments.brains import BrainPool
 from robotstadium.experiments.external_gc import ExternalGameController, ExternalGcConfig, GameControllerLost
-from robotstadium.experiments.match_metrics import LocalizationErrors
+from robotstadium.experiments.match_metrics import FallCounter, GameStateTrace, LocalizationErrors, state_probe
 from robotstadium.experiments.match_watch import MatchWatch, WatchConfig
-from robotstadium.outputs import partial_name, write_json
+from robotstadium.outputs import partial_name, write_json, write_text
 from robotstadium.replay.minds import MindProbe
 from robotstadium.stadium.simulation import Placement, Simulation, StadiumConfig
 
@@ -55,6 +57,10 @@ class MatchConfig:
     #: does, driven by the referee over its automatic-referee interface
     gamecontroller: str = "builtin"
     external: ExternalGcConfig | None = None  # None: ExternalGcConfig() (its defaults)
+    #: what goes wrong between the stadium and the robots (the configuration's faults section)
+    faults: FaultsConfig = NO_FAULTS
+    #: record every robot's game state as it changes (game_states.jsonl, and its lag in the summary)
+    trace_game_states: bool = False
 
 
 def start_placements(players_per_team: int) -> list[Placement]:
@@ -64,45 +70,18 @@ def start_placements(players_per_team: int) -> list[Placement]:
             for team in (0, 1) for k in range(players_per_team)]
 
 
-class FallCounter:
-    """Falls seen in the ground truth (upright for a while -> not upright), by the game state they
-    began in, each with where it happened and how near the nearest other robot was (a collision or
-    not): the measure of whether robots walk in, position and play without falling. A get-up
-    attempt that rises and falls back is part of the same fall."""
-
-    def __init__(self, robots: int, every_ticks: int = 10, up_for_s: float = 2.0) -> None:
-        self.upright = [True] * robots
-        self.up_since = [0.0] * robots
-        self.up_for_s = up_for_s
-        self.by_state: dict[str, int] = {}
-        self.falls: list[dict] = []
-        self.every_ticks = every_ticks
-        self._tick = 0
-
-    def update(self, sim: Simulation, referee: Referee) -> None:
-        self._tick += 1
-        if self._tick % self.every_ticks:
-            return  # a fall lasts far longer than 0.1 s: sampling keeps truth() off the hot path
-        robots = sim.truth().robots
-        for r, robot in enumerate(robots):
-            if robot.upright and not self.upright[r]:
-                self.up_since[r] = sim.time_s
-            if self.upright[r] and not robot.upright and sim.time_s - self.up_since[r] >= self.up_for_s:
-                state = ["INITIAL", "READY", "SET", "PLAYING", "FINISHED"][referee.state]
-                self.by_state[state] = self.by_state.get(state, 0) + 1
-                nearest = min((math.hypot(o.x_m - robot.x_m, o.y_m - robot.y_m) for k, o in enumerate(robots) if k != r),
-                              default=math.inf)
-                self.falls.append({"t": round(sim.time_s, 2), "robot": r, "state": state, "penalised": r in referee.penalties,
-                                   "x_m": round(robot.x_m, 2), "y_m": round(robot.y_m, 2), "nearest_robot_m": round(nearest, 2)})
-            self.upright[r] = robot.upright
-
-
 def route_datagrams(sim: Simulation, referee: Referee, players_per_team: int, counters: dict,
                     forward_return: Callable[[bytes], None] | None = None,
                     localization: LocalizationErrors | None = None) -> None:
     for robot, data in sim.take_sent():
         head = data[:4]
-        if head == TEAM_MESSAGE_HEADER:
+        if head == RELAY_HEADER:  # a GameController packet a robot forwards to its teammates
+            team = robot // players_per_team
+            for mate in range(team * players_per_team, (team + 1) * players_per_team):
+                if mate != robot:
+                    sim.deliver(mate, data)
+            counters["relayed_packets"] += 1
+        elif head == TEAM_MESSAGE_HEADER:
             if localization is not None:
                 localization.message(sim, referee, robot, data)
             team = robot // players_per_team
@@ -160,7 +139,9 @@ def run_match(cfg: MatchConfig, on_tick: Callable[[float, list[int]], None] | No
     n = 2 * cfg.players_per_team
     sim = Simulation(StadiumConfig.for_robots(n, camera_fps=cfg.camera_fps))
     placements = start_placements(cfg.players_per_team)
-    frames = sim.reset(cfg.seed, placements, ball_xy_m=(0.0, 0.0))
+    faults = FaultInjector(cfg.faults, cfg.seed, n)
+    frames = faults.frames(sim.reset(cfg.seed, placements, ball_xy_m=(0.0, 0.0)))
+    faults.weaken(sim)
     keeper = team_setup.goalkeeper_number(cfg.players_per_team)
     setup = MatchSetup(team_numbers=team_numbers, players_per_team=cfg.players_per_team, goalkeepers=(keeper, keeper))
     referee_config = replace(cfg.referee or RefereeConfig(), half_s=cfg.half_s, players_per_team=cfg.players_per_team,
@@ -176,8 +157,9 @@ def run_match(cfg: MatchConfig, on_tick: Callable[[float, list[int]], None] | No
     watch = MatchWatch(out, sim, replace(cfg.watch, video=cfg.video),
                        [f"{('c', 'm')[r // cfg.players_per_team]}{r % cfg.players_per_team + 1}" for r in range(n)])
     brains = BrainPool(build_guarded, descriptions, cfg.brain_processes,
-                       probe=MindProbe() if watch.wants_minds else None)
-    counters = {"team_messages": 0, "team_bytes": 0, "returns": 0, "dropped": 0}
+                       probe=state_probe(cfg.trace_game_states, MindProbe() if watch.wants_minds else None))
+    states = GameStateTrace(n) if cfg.trace_game_states else None
+    counters = {"team_messages": 0, "team_bytes": 0, "returns": 0, "dropped": 0, "relayed_packets": 0}
     #: wall time by part of the tick: the robots' software, the stadium (physics and cameras),
     #: the referee with the logs and the video
     spent = {"players": 0.0, "stadium": 0.0, "referee_and_logs": 0.0}
@@ -191,7 +173,7 @@ def run_match(cfg: MatchConfig, on_tick: Callable[[float, list[int]], None] | No
             t0 = time.perf_counter()
             commands = brains.step(frames)
             t1 = time.perf_counter()
-            frames = sim.step(commands)
+            frames = faults.frames(sim.step(commands))
             t2 = time.perf_counter()
             referee.tick(sim)
             route_datagrams(sim, referee, cfg.players_per_team, counters, gc.forward_return if gc else None,
@@ -213,7 +195,11 @@ def run_match(cfg: MatchConfig, on_tick: Callable[[float, list[int]], None] | No
                     if e.kind in ("goal", "finished"):
                         _write_score(out, referee, sim, wall0)
             written_events = len(referee.events)
-            watch.tick(sim, referee, frames, brains.minds)
+            minds = brains.minds
+            if states is not None:
+                states.update(sim.time_s, GameState(referee.state).name, [s for _, s in minds])
+                minds = [m for m, _ in minds]
+            watch.tick(sim, referee, frames, minds)
             spent["players"] += t1 - t0
             spent["stadium"] += t2 - t1
             spent["referee_and_logs"] += time.perf_counter() - t2
@@ -253,6 +239,13 @@ def run_match(cfg: MatchConfig, on_tick: Callable[[float, list[int]], None] | No
         summary["teams"] = list(cfg.teams)
         summary["gamecontroller"] = gc.summary() if gc is not None else {"mode": "builtin"}
         summary["wall_time_by_part_s"] = {k: round(v, 1) for k, v in spent.items()}
+        if cfg.faults.active:
+            summary["faults"] = faults.summary()
+        if states is not None:
+            summary["game_states"] = states.summary()
+            if out:
+                write_text(out / "game_states.jsonl", "".join(
+                    json.dumps({"t": round(t, 3), "robot": r, "state": s}) + "\n" for t, r, s in states.changes))
         if watch.replay_summary is not None:
             summary["replay"] = watch.replay_summary
         # the machine is shared: CPU time says what the match costs, wall time what it took
@@ -291,4 +284,5 @@ def _summary(referee: Referee, sim, wall0: float, n: int, completed: bool, count
         "team_messages": counters["team_messages"],
         "team_message_bitrate_bps": round(8 * counters["team_bytes"] / max(sim.time_s, 1e-9), 1),
         "return_packets": counters["returns"],
+        "relayed_gamecontroller_packets": counters["relayed_packets"],
     }

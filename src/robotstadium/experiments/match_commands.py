@@ -93,7 +93,8 @@ def match(
                       teams=(m.team_a, m.team_b), referee=configuration.referee(),
                       player_settings=configuration.player_settings,
                       watch=WatchConfig(video_config=video_config, record=record, viewer=viewer),
-                      gamecontroller=gamecontroller, external=ExternalGcConfig(host=gc_host))
+                      gamecontroller=gamecontroller, external=ExternalGcConfig(host=gc_host),
+                      faults=configuration.faults)
     total = 2 * half_s + 70.0  # two halves, and INITIAL, READY, SET before each
     try:
         with Progress(TextColumn("[bold]match"), BarColumn(), TextColumn("{task.fields[score]}  {task.completed:.0f} s sim"),

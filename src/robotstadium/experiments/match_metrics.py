@@ -1,4 +1,5 @@
-"""What a match measures beyond the score: how well the robots know where they are in play."""
+"""What a match measures beyond the score: how well the robots know where they are in play, their
+falls, and how soon each robot follows the GameController's state."""
 
 from __future__ import annotations
 
@@ -41,3 +42,96 @@ class LocalizationErrors:
                 "localization_error_m_p95": round(float(np.percentile(e, 95)), 3) if e.size else None,
                 "localization_valid_share": round(len(self.errors_m) / told, 3) if told else None,
                 "localization_samples": told}
+
+
+class FallCounter:
+    """Falls seen in the ground truth (upright for a while -> not upright), by the game state they
+    began in, each with where it happened and how near the nearest other robot was (a collision or
+    not): the measure of whether robots walk in, position and play without falling. A get-up
+    attempt that rises and falls back is part of the same fall."""
+
+    def __init__(self, robots: int, every_ticks: int = 10, up_for_s: float = 2.0) -> None:
+        self.upright = [True] * robots
+        self.up_since = [0.0] * robots
+        self.up_for_s = up_for_s
+        self.by_state: dict[str, int] = {}
+        self.falls: list[dict] = []
+        self.every_ticks = every_ticks
+        self._tick = 0
+
+    def update(self, sim, referee) -> None:
+        self._tick += 1
+        if self._tick % self.every_ticks:
+            return  # a fall lasts far longer than 0.1 s: sampling keeps truth() off the hot path
+        robots = sim.truth().robots
+        for r, robot in enumerate(robots):
+            if robot.upright and not self.upright[r]:
+                self.up_since[r] = sim.time_s
+            if self.upright[r] and not robot.upright and sim.time_s - self.up_since[r] >= self.up_for_s:
+                state = ["INITIAL", "READY", "SET", "PLAYING", "FINISHED"][referee.state]
+                self.by_state[state] = self.by_state.get(state, 0) + 1
+                nearest = min((math.hypot(o.x_m - robot.x_m, o.y_m - robot.y_m) for k, o in enumerate(robots) if k != r),
+                              default=math.inf)
+                self.falls.append({"t": round(sim.time_s, 2), "robot": r, "state": state, "penalised": r in referee.penalties,
+                                   "x_m": round(robot.x_m, 2), "y_m": round(robot.y_m, 2), "nearest_robot_m": round(nearest, 2)})
+            self.upright[r] = robot.upright
+
+
+class _StateProbe:
+    """Reads a team player's game state (what its packets told it) after each step; with `inner`
+    (the replay's MindProbe) returns both."""
+
+    def __init__(self, inner=None) -> None:
+        self.inner = inner
+
+    def __call__(self, player) -> tuple[object, str | None]:
+        decision = getattr(getattr(player, "player", player), "decision", None)
+        return (None if self.inner is None else self.inner(player),
+                None if decision is None else getattr(decision, "state_name", None))
+
+
+def state_probe(trace: bool, inner):
+    """The probe a match's BrainPool runs: the replay's, or it and the game state, or none."""
+    return _StateProbe(inner) if trace else inner
+
+
+class GameStateTrace:
+    """Every change of each robot's game state and of the referee's, with the time; the lag of each
+    robot behind each referee change is measured from it (game_states.jsonl beside events.jsonl)."""
+
+    def __init__(self, robots: int) -> None:
+        self.robot_states: list[str | None] = [None] * robots
+        self.changes: list[tuple[float, int, str]] = []  # (t, robot, state); robot -1: the referee
+        self._referee: str | None = None
+
+    def update(self, time_s: float, referee_state: str, states: list[str | None]) -> None:
+        if referee_state != self._referee:
+            self._referee = referee_state
+            self.changes.append((time_s, -1, referee_state))
+        for r, state in enumerate(states):
+            if state is not None and state != self.robot_states[r]:
+                self.robot_states[r] = state
+                self.changes.append((time_s, r, state))
+
+    def lags_s(self) -> list[float]:
+        """For each referee change and each robot, the time until the robot was in the new state
+        (it may come after the referee moved on: a short SET is still followed late), inf if it
+        never was before the referee returned to that state."""
+        referee = [(t, s) for t, r, s in self.changes if r < 0]
+        if referee and referee[-1][1] == "FINISHED":
+            referee = referee[:-1]  # the match stops at its final whistle: no robot can follow it
+        robots = sorted({r for _, r, _ in self.changes if r >= 0})
+        lags = []
+        for k, (t0, state) in enumerate(referee[1:], start=1):
+            t_again = next((t for t, s in referee[k + 1:] if s == state), math.inf)
+            for robot in robots:
+                hit = next((t for t, r, s in self.changes if r == robot and s == state and t0 <= t < t_again), None)
+                lags.append(math.inf if hit is None else hit - t0)
+        return lags
+
+    def summary(self) -> dict:
+        lags = self.lags_s()
+        finite = [x for x in lags if math.isfinite(x)]
+        return {"state_changes_followed": len(finite), "state_changes_missed": len(lags) - len(finite),
+                "state_lag_s_max": round(max(lags), 2) if lags and all(math.isfinite(x) for x in lags) else None,
+                "state_lag_s_median": round(float(np.median(finite)), 2) if finite else None}

@@ -12,7 +12,7 @@ from __future__ import annotations
 import json
 import math
 import sqlite3
-from concurrent.futures import ProcessPoolExecutor, as_completed
+from concurrent.futures import as_completed
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Callable
@@ -22,6 +22,7 @@ from scipy import stats
 
 from robotstadium.errors import BadInput
 from robotstadium.outputs import write_json
+from robotstadium.pools import process_pool
 
 
 @dataclass(frozen=True)
@@ -120,7 +121,7 @@ def run_tournament(cfg: TournamentConfig, on_result: Callable[[int, dict], None]
             for k in todo:
                 _record(store, cfg, *_play((cfg, k)), on_result)
         else:
-            with ProcessPoolExecutor(max_workers=cfg.jobs) as pool:
+            with process_pool(cfg.jobs) as pool:
                 for future in as_completed([pool.submit(_play, (cfg, k)) for k in todo]):
                     _record(store, cfg, *future.result(), on_result)
         results = [r for r in store.results() if r["match"] < cfg.matches]

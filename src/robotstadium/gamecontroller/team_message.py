@@ -21,6 +21,7 @@ import construct as cs
 
 from robotstadium.gamecontroller.codec import I16, U8, U16, PacketError, build_checked, check_frame
 from robotstadium.gamecontroller.constants import GAMECONTROLLER_HEADER, HL_MAX_PLAYERS, RETURN_HEADER
+from robotstadium.gamecontroller.relay import RELAY_HEADER
 
 TEAM_MESSAGE_HEADER = b"RStm"
 TEAM_MESSAGE_VERSION = 1
@@ -186,7 +187,8 @@ class TeamMessageReceiver:
         self.ignored_not_team = 0  # GameController packets on the same channel: not errors
 
     def feed(self, datagram: bytes, time_s: float) -> TeamMessage | None:
-        if isinstance(datagram, (bytes, bytearray)) and bytes(datagram[:4]) in (GAMECONTROLLER_HEADER, RETURN_HEADER):
+        if isinstance(datagram, (bytes, bytearray)) and bytes(datagram[:4]) in (GAMECONTROLLER_HEADER, RETURN_HEADER,
+                                                                                 RELAY_HEADER):
             self.ignored_not_team += 1
             return None
         try:

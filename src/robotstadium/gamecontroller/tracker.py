@@ -24,9 +24,11 @@ from robotstadium.gamecontroller.constants import (
     name_of,
 )
 from robotstadium.gamecontroller.packets import GameControlData, ReturnData
+from robotstadium.gamecontroller.relay import RELAY_HEADER
 from robotstadium.gamecontroller.team_message import TEAM_MESSAGE_HEADER
 
-OTHER_PROTOCOL_HEADERS = frozenset({RETURN_HEADER, TEAM_MESSAGE_HEADER})
+#: a teammate's relayed packet is unwrapped by the player and fed as a packet (relay.py)
+OTHER_PROTOCOL_HEADERS = frozenset({RETURN_HEADER, TEAM_MESSAGE_HEADER, RELAY_HEADER})
 
 
 @dataclass(frozen=True)

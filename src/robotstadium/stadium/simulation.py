@@ -381,6 +381,11 @@ class Simulation:
         d.qvel[self._root_v[robot]: self._root_v[robot] + 6] = 0.0
         mujoco.mj_forward(self.model, d)
 
+    def scale_torque_limit(self, robot: int, joint: str, ratio: float) -> None:
+        """A weakened motor: `robot`'s `joint` holds at most `ratio` of its stall torque (faults/)."""
+        a = self._act[robot, nao.JOINT_INDEX[joint]]
+        self.model.actuator_forcerange[a] = self.model.actuator_forcerange[a] * ratio
+
     def deliver(self, robot: int, datagram: bytes) -> None:
         """A datagram for a robot: it arrives in the robot's next SensorFrame.received."""
         self._inbox[robot].append(bytes(datagram))
