@@ -29,6 +29,7 @@ def _register() -> None:
         "robotstadium.tools.env_bench_commands",
         "robotstadium.experiments.tournament_commands",
         "robotstadium.tools.faults_bench_commands",
+        "robotstadium.tools.soak_commands",
     ):
         try:
             mod = __import__(module, fromlist=["register"])
