@@ -33,7 +33,8 @@ def team(context: PlayerContext, roles_enabled: bool = True):
     config = TeamPlayerConfig(team_number=context.team_number, player_number=context.player_number,
                               team_index=context.team_index, players_per_team=context.players_per_team,
                               start_pose=context.start_pose, walk=tuning.walk, roles=tuning.roles,
-                              roles_enabled=roles_enabled)
+                              roles_enabled=roles_enabled,
+                              relay_gamecontroller_packets=tuning.relay_gamecontroller_packets)
     return TeamPlayer(config, context.settings, field=context.field)
 
 

@@ -36,7 +36,7 @@ from robotstadium.player import Player, PlayerConfig
 from robotstadium.player_settings import DEFAULT_PLAYER_SETTINGS, PlayerSettings
 from robotstadium.representations import HeadRequest, MotionRequest, RobotPose, SensorFrame
 from robotstadium.team_roles import (
-    CAUTIOUS_WALK, RoleClaim, RoleConfig, choose_striker, claims_from_messages, support_target, team_ball, time_to_ball_s,
+    CAUTIOUS_WALK, RoleClaim, RoleConfig, TeamTuning, choose_striker, claims_from_messages, support_target, team_ball, time_to_ball_s,
 )
 from robotstadium import team_setup
 
@@ -77,9 +77,7 @@ class TeamPlayerConfig:
     #: False: the paper's field player on every robot (no goalkeeper, no striker/supporter split),
     #: under the same game-state layer; the team a tournament plays the roles against
     roles_enabled: bool = True
-    #: forward every GameController packet heard to the teammates: with half the packets lost, a
-    #: robot alone missed four in a row (2 s) about once in 16 state changes
-    relay_gamecontroller_packets: bool = True
+    relay_gamecontroller_packets: bool = TeamTuning.relay_gamecontroller_packets  # behavior.team's
     #: no glance away while the ball is nearer than this (the striker is about to kick)
     glance_ball_beyond_m: float = 1.0
 

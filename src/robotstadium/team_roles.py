@@ -47,6 +47,9 @@ class TeamTuning:
     #: removal while get-ups are weak
     walk: WalkControlConfig = field(default_factory=lambda: CAUTIOUS_WALK)
     roles: RoleConfig = field(default_factory=RoleConfig)
+    #: forward every GameController packet heard to the teammates: with half the packets lost, a
+    #: robot alone misses four in a row (2 s) about once in 16 state changes
+    relay_gamecontroller_packets: bool = True
 
 
 @dataclass(frozen=True)
