@@ -84,10 +84,11 @@ def test_no_gamecontroller_or_a_silent_one_is_named_within_10_s():
 
 
 def test_the_match_command_exits_2_naming_the_host_it_cannot_reach():
-    from robotstadium.experiments import commands
+    from robotstadium.experiments import commands, match_commands
 
     app = typer.Typer()
     commands.register(app)
+    match_commands.register(app)
     start = time.monotonic()
     result = CliRunner().invoke(app, ["match", "--gamecontroller", "external", "--gc-host", "127.0.0.1",
                                       "--no-video", "--half-s", "5"])
