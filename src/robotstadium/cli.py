@@ -6,7 +6,7 @@ import sys
 
 import typer
 
-from robotstadium.errors import EXIT_BAD_INPUT, BadInput, fail  # noqa: F401  (fail: one place, errors.py)
+from robotstadium.errors import EXIT_BAD_INPUT, BadInput, fail, sigterm_interrupts  # noqa: F401  (fail: errors.py)
 
 app = typer.Typer(add_completion=False, no_args_is_help=True, help="A Nao soccer player and its MuJoCo stadium.")
 
@@ -25,11 +25,14 @@ def _register() -> None:
         "robotstadium.tools.perception_commands",
         "robotstadium.experiments.commands",
         "robotstadium.experiments.ablation_commands",
+        "robotstadium.experiments.match_commands",
         "robotstadium.config.commands",
         "robotstadium.replay.commands",
         "robotstadium.tools.env_bench_commands",
         "robotstadium.experiments.tournament_commands",
         "robotstadium.experiments.sweep_commands",
+        "robotstadium.tools.faults_bench_commands",
+        "robotstadium.tools.soak_commands",
     ):
         try:
             mod = __import__(module, fromlist=["register"])
@@ -42,6 +45,7 @@ def _register() -> None:
 
 def main() -> None:
     _register()
+    sigterm_interrupts()
     try:
         app()
     except BadInput as exc:  # bad input only: any other exception is a bug and keeps its traceback

@@ -11,13 +11,14 @@ others go on.
 from __future__ import annotations
 
 from collections import deque
-from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
+from concurrent.futures import FIRST_COMPLETED, wait
 from concurrent.futures.process import BrokenProcessPool
 from dataclasses import dataclass
 from typing import Callable, Hashable, Iterable, Protocol
 
 from robotstadium.errors import BadInput
 from robotstadium.experiments.episode_config import EpisodeConfig
+from robotstadium.pools import process_pool
 
 BACKENDS = ("local", "ray")
 
@@ -79,7 +80,7 @@ def _pool_run(todo: deque, jobs: int, on_done: OnDone) -> list[EpisodeTask] | No
     """Play `todo` (popping what it starts) with at most `jobs` in flight; None when all finished,
     else the tasks that were in flight when a worker died."""
     in_flight: dict = {}
-    with ProcessPoolExecutor(max_workers=jobs) as pool:
+    with process_pool(jobs) as pool:  # no worker left behind on Ctrl-C or a kill
         while todo or in_flight:
             while todo and len(in_flight) < jobs:
                 task = todo.popleft()

@@ -15,9 +15,10 @@ def check_batch(episodes: int, jobs: int, time_limit_s: float | None) -> None:
     import math
 
     from robotstadium.errors import fail
+    from robotstadium.seeds import MAX_EPISODES
 
-    if not 1 <= episodes <= 100_000:
-        fail(f"--episodes must be 1..100000, got {episodes}")
+    if not 1 <= episodes <= MAX_EPISODES:
+        fail(f"--episodes must be 1..{MAX_EPISODES}, got {episodes}")
     if not 1 <= jobs <= 64:
         fail(f"--jobs must be 1..64, got {jobs}")
     if time_limit_s is not None and not (math.isfinite(time_limit_s) and 0 < time_limit_s <= 3600):

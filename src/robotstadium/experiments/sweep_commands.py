@@ -9,9 +9,13 @@ from typing import List, Optional
 
 import typer
 
-from robotstadium.config.options import CONFIG_OPTION, SET_OPTION, ConfigFile, Sets, effective, write_config
+from robotstadium.config.options import (
+    CONFIG_OPTION, OVERWRITE_OPTION, SET_OPTION, ConfigFile, Sets, effective, write_config,
+)
 from robotstadium.errors import EXIT_INTERRUPTED, fail, report_bad_input_in
 from robotstadium.experiments.options import ADDRESS_OPTION, BACKEND_OPTION, episodes_backend
+from robotstadium.outputs import check_folder, default_folder, prepare_folder
+from robotstadium.seeds import check_seed
 
 
 def _points(grid: list[str], random: list[str], samples: Optional[int], seed: int):
@@ -60,12 +64,17 @@ def sweep(
     config_file: ConfigFile = CONFIG_OPTION,
     sets: Sets = SET_OPTION,
     backend_name: str = BACKEND_OPTION, address: Optional[str] = ADDRESS_OPTION,
-    out: Path = typer.Option(Path("runs/sweep"), "--out"),
+    out: Optional[Path] = typer.Option(None, "--out", help="default runs/sweep-<time>-<suffix>"),
     resume: bool = typer.Option(False, "--resume", help="play only the episodes missing in --out (the same sweep)"),
+    overwrite: bool = OVERWRITE_OPTION,
     json_out: bool = typer.Option(False, "--json"),
 ) -> None:
     """The same seeded episodes at every point of a sweep over configuration keys: goal rate (95 %
     interval) and median time to goal per point, as a table, plots and JSON."""
+    if resume and out is None:
+        fail("--resume needs --out, the folder of the sweep to go on with")
+    out = check_folder(out or default_folder("sweep"))
+    check_seed(seed)
     backend = episodes_backend(episodes, jobs, time_limit, backend_name, address)
     from rich.console import Console
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
@@ -88,6 +97,8 @@ def sweep(
         check_player_spec(spec, "--player", episode_context(configurations[0].episode(video=False)))
     definition = {"points": [{"point": p.index, "parameters": p.as_dict} for p in points], "episodes": episodes,
                   "config_hash": config_hash(configuration)}
+    if not resume:  # a folder with results is refused unless --overwrite clears it
+        prepare_folder(out, overwrite=overwrite)
     store = SweepStore(out, definition, resume)
     write_config(out, configuration)
     results: dict = {}
