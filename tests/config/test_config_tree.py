@@ -58,7 +58,7 @@ def test_every_section_is_there_with_the_stages_own_defaults():
     episode = EpisodeConfig()
     for key in ("time_limit_s", "robot_start_margin_m", "ball_start_margin_m", "push_force_n", "attack"):
         assert getattr(c.experiment, key) == getattr(episode, key)
-    assert c.experiment.disturb is False
+    assert c.experiment.disturb == "none"
     assert (c.match.half_s, c.match.players_per_team) == (MatchConfig().half_s, MatchConfig().players_per_team)
     assert c.referee() == __import__("robotstadium.experiments.referee", fromlist=["RefereeConfig"]).RefereeConfig()
     # the perceptor's map is the field section's, not a second copy

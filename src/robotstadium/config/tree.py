@@ -5,7 +5,7 @@
     localization          self_locator, ball_filter, triangulation
     behavior.<role>       every registered role's config; behavior.team for the match player
     motion.walk           WalkConfig;  motion.kicks: where each kick wants the ball
-    experiment            the episode (run, eval): EpisodeConfig's tunable fields, and disturb
+    experiment            the episode (run, eval): EpisodeConfig's tunable fields (disturb: the profile)
     match                 MatchSettings, and match.referee (RefereeConfig)
 
 No default is written here: each section is its stage's dataclass, or a dataclass generated from
@@ -52,13 +52,12 @@ def _derived(name: str, source: Any, exclude: set[str], extra: list[tuple] = (),
 
 
 #: experiment: what an episode is, beyond where it starts (--robot, --ball are per run) and what
-#: it writes (--out, --no-video); `disturb` is eval's: a ball move every 20 s and a push every 30 s
+#: it writes (--out, --no-video); `disturb` names the disturbance profile (experiments/disturbance.py)
 ExperimentSettings = _derived(
     "ExperimentSettings", EpisodeConfig(),
     exclude={"robot_pose", "ball_xy_m", "video", "video_config", "record", "viewer", "out_dir", "field",
              "player_settings", "configuration"},
-    extra=[("disturb", bool, field(default=False))],
-    doc="EpisodeConfig's tunable fields (same names, same defaults) and eval's disturb.")
+    doc="EpisodeConfig's tunable fields (same names, same defaults).")
 
 #: match.referee: the referee's timings and rules (half length and team size are match.*)
 RefereeSettings = _derived(

@@ -12,17 +12,9 @@ from typing import Optional
 import typer
 
 from robotstadium.config.options import CONFIG_OPTION, SET_OPTION, ConfigFile, Sets, effective, write_config
+from robotstadium.experiments.command_inputs import (DISTURB_OPTION, MOVE_BALL_OPTION, PUSH_OPTION, check_viewer,
+                                                     floats, video_config_from)
 from robotstadium.errors import EXIT_INTERRUPTED, fail as _fail, report_bad_input_in
-
-
-def _floats(text: str, count: int, name: str) -> tuple[float, ...]:
-    try:
-        values = tuple(float(v) for v in text.split(","))
-    except ValueError:
-        _fail(f"{name} must be {count} comma-separated numbers, got {text!r}")
-    if len(values) != count or not all(math.isfinite(v) for v in values):
-        _fail(f"{name} must be {count} comma-separated finite numbers, got {text!r}")
-    return values
 
 
 def check_player_spec(spec: str, option: str, context) -> None:
@@ -36,28 +28,6 @@ def check_player_spec(spec: str, option: str, context) -> None:
         _fail(f"perception.table_path: {exc}")
 
 
-def _video_config(size: str, fps: float):
-    from robotstadium.experiments.video import VideoConfig, parse_video_size, validate_video
-
-    try:
-        cfg = VideoConfig(size_px=parse_video_size(size), fps=fps)
-        validate_video(cfg)
-    except ValueError as exc:
-        _fail(str(exc))
-    return cfg
-
-
-def _check_viewer(wanted: bool) -> None:
-    if not wanted:
-        return
-    from robotstadium.replay.live_viewer import ViewerUnavailable, check_display
-
-    try:
-        check_display()
-    except ViewerUnavailable as exc:
-        _fail(str(exc))
-
-
 def run(
     seed: Optional[int] = typer.Option(None, "--seed", help="draws robot and ball positions when not given "
                                        "(key experiment.seed, default 0)"),
@@ -65,9 +35,10 @@ def run(
     ball: Optional[str] = typer.Option(None, "--ball", help="X,Y: ball position (m)"),
     start_fallen: Optional[str] = typer.Option(None, "--start-fallen", help="front|back: begin lying down"),
     time_limit: Optional[float] = typer.Option(None, "--time-limit", help="simulated seconds (experiment.time_limit_s, "
-                                               "default 180)"),
-    move_ball_every: Optional[float] = typer.Option(None, "--move-ball-every", help="move the ball every S s"),
-    push_every: Optional[float] = typer.Option(None, "--push-every", help="shove the robot every S s"),
+                                               "default: the disturbance profile's)"),
+    disturb: Optional[str] = DISTURB_OPTION,
+    move_ball_every: Optional[float] = MOVE_BALL_OPTION,
+    push_every: Optional[float] = PUSH_OPTION,
     attack: Optional[str] = typer.Option(None, "--attack", help="yellow|blue: the goal to score in (default yellow)"),
     player: Optional[str] = typer.Option(None, "--player", help="NAME (registered) or MODULE:FACTORY: the robot's "
                                          "software (experiment.player, default paper)"),
@@ -89,23 +60,23 @@ def run(
 
     robot_pose = None
     if robot is not None:
-        x, y, deg = _floats(robot, 3, "--robot")
+        x, y, deg = floats(robot, 3, "--robot")
         robot_pose = (x, y, math.radians(deg))
-    ball_xy = _floats(ball, 2, "--ball") if ball is not None else None
+    ball_xy = floats(ball, 2, "--ball") if ball is not None else None
     out_dir = out or Path("runs") / time.strftime("%Y%m%d-%H%M%S")
-    video_config = _video_config(video_size, video_fps)
+    video_config = video_config_from(video_size, video_fps)
     configuration = effective(config_file, sets, {
         "experiment.seed": seed, "experiment.start_fallen": start_fallen, "experiment.time_limit_s": time_limit,
-        "experiment.move_ball_every_s": move_ball_every, "experiment.push_every_s": push_every,
+        "experiment.disturb": disturb, "experiment.move_ball_every_s": move_ball_every, "experiment.push_every_s": push_every,
         "experiment.attack": attack, "experiment.player": player})
     cfg = configuration.episode(robot_pose=robot_pose, ball_xy_m=ball_xy, video=not no_video, out_dir=out_dir,
                                 configuration=config_record(configuration), video_config=video_config,
                                 record=record, viewer=viewer)
     validate(cfg)
-    _check_viewer(viewer)
+    check_viewer(viewer)
     check_player_spec(cfg.player, "--player", episode_context(cfg))
     write_config(out_dir, configuration)
-    time_limit = cfg.time_limit_s
+    time_limit = cfg.disturbance().time_limit_s
     try:
         with Progress(TextColumn("[bold]run"), BarColumn(), TextColumn("{task.completed:.0f}/{task.total:.0f} s sim"),
                       TimeElapsedColumn(), transient=True, console=__import__("rich.console").console.Console(stderr=True)) as bar:
@@ -127,12 +98,13 @@ def eval_command(
     episodes: int = typer.Option(40, "--episodes"),
     jobs: int = typer.Option(2, "--jobs"),
     seed: Optional[int] = typer.Option(None, "--seed", help="experiment.seed, default 0"),
-    disturb: bool = typer.Option(False, "--disturb", help="a ball move every 20 s and a push every 30 s "
-                                 "(experiment.disturb)"),
+    disturb: Optional[str] = DISTURB_OPTION,
+    move_ball_every: Optional[float] = MOVE_BALL_OPTION,
+    push_every: Optional[float] = PUSH_OPTION,
     resume: bool = typer.Option(False, "--resume", help="go on from the episodes already stored in --out"),
     out: Path = typer.Option(Path("runs/eval"), "--out"),
     time_limit: Optional[float] = typer.Option(None, "--time-limit", help="simulated seconds per episode "
-                                               "(experiment.time_limit_s, default 180)"),
+                                               "(experiment.time_limit_s, default: the disturbance profile's)"),
     player: Optional[str] = typer.Option(None, "--player", help="NAME (registered) or MODULE:FACTORY: the robot's "
                                          "software (experiment.player, default paper)"),
     config_file: ConfigFile = CONFIG_OPTION,
@@ -148,18 +120,21 @@ def eval_command(
         _fail(f"--time-limit must be in (0, 3600], got {time_limit}")
     from robotstadium.config import config_hash, record
 
-    configuration = effective(config_file, sets, {"experiment.seed": seed, "experiment.disturb": disturb or None,
-                                                  "experiment.time_limit_s": time_limit, "experiment.player": player})
+    configuration = effective(config_file, sets, {
+        "experiment.seed": seed, "experiment.disturb": disturb, "experiment.time_limit_s": time_limit,
+        "experiment.move_ball_every_s": move_ball_every, "experiment.push_every_s": push_every,
+        "experiment.player": player})
     experiment = configuration.experiment
     seed, disturb, time_limit, player = experiment.seed, experiment.disturb, experiment.time_limit_s, experiment.player
     from rich.console import Console
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
     from rich.table import Table
 
-    from robotstadium.experiments.episode import episode_context
+    from robotstadium.experiments.episode import episode_context, validate
     from robotstadium.experiments.evaluation import evaluate, save_plots
 
     base = configuration.episode(video=False, configuration={"config_hash": config_hash(configuration)})
+    validate(base)
     check_player_spec(player, "--player", episode_context(base))
     write_config(out, configuration)
     console = Console(stderr=True)
@@ -179,10 +154,12 @@ def eval_command(
         raise typer.Exit(EXIT_INTERRUPTED)
     save_plots(out, list(collected.values()))
     result["player"] = player
+    result.update(base.disturbance().summary)
     result.update(record(configuration))
     (out / "summary.json").write_text(json.dumps(result, indent=2) + "\n")
     table = Table(title=f"{result['episodes']} episodes")
-    for key in ("goal_rate", "time_to_goal_s_median", "time_to_goal_s_p90", "falls_per_episode", "wall_time_s"):
+    for key in ("goal_rate", "time_to_goal_s_median", "time_to_goal_s_p90", "falls_per_episode", "e6_time_s_median",
+                "wall_time_s"):
         table.add_row(key, str(result[key]))
     Console().print(table)
     for e in sorted(collected):
@@ -254,8 +231,8 @@ def match(
     for option, spec in (("--team-a", m.team_a), ("--team-b", m.team_b)):
         check_player_spec(spec, option, PlayerContext(team_number=1, players_per_team=players_per_team,
                                                       settings=configuration.player_settings))
-    video_config = _video_config(video_size, video_fps)
-    _check_viewer(viewer)
+    video_config = video_config_from(video_size, video_fps)
+    check_viewer(viewer)
     out_dir = out or Path("runs") / ("match-" + time.strftime("%Y%m%d-%H%M%S"))
     write_config(out_dir, configuration)
     cfg = MatchConfig(half_s=half_s, seed=m.seed, video=not no_video, out_dir=out_dir,

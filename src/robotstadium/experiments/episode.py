@@ -17,6 +17,7 @@ from robotstadium.behavior.roles import ROLES
 from robotstadium.experiments.episode_config import EpisodeConfig, draw_start, validate
 from robotstadium.experiments.episode_rules import EpisodeRules
 from robotstadium.experiments.recording import EpisodeRecorder
+from robotstadium.experiments.state_times import StateTimes
 from robotstadium.player_interface import PlayerContext
 from robotstadium.player_registry import build_player
 from robotstadium.stadium.simulation import Placement, Simulation, StadiumConfig
@@ -45,11 +46,13 @@ def run_episode(cfg: EpisodeConfig, player_factory: Callable | None = None,
     recorder = EpisodeRecorder(cfg.out_dir, video=cfg.video, field=cfg.field, record=cfg.record, viewer=cfg.viewer,
                                video_config=cfg.video_config)
     rules = EpisodeRules(cfg, recorder)
+    time_limit_s = rules.disturbance.time_limit_s
+    state_times = StateTimes()
     loc_errors: list[float] = []
     dt = sim.config.control_timestep_s
     error = None
     try:
-        while sim.time_s < cfg.time_limit_s - 1e-9:
+        while sim.time_s < time_limit_s - 1e-9:
             try:
                 command = player.step(frames[0])
             except Exception as exc:  # the player's failure ends its run, never the evaluation
@@ -59,11 +62,14 @@ def run_episode(cfg: EpisodeConfig, player_factory: Callable | None = None,
             frames = sim.step([command])
             truth = sim.truth()
             t = sim.time_s
-            if rules.after_step(sim, truth):
+            debug = getattr(player, "debug", None)
+            state = getattr(debug, "state", None)
+            state_times.tick(state, getattr(debug, "role", None), dt)
+            if rules.after_step(sim, truth, state):
                 recorder.tick(sim, player, truth, force_frame=True, frames=frames)
                 break
             r = truth.robots[0]
-            pose = debug.pose if (debug := getattr(player, "debug", None)) is not None else None
+            pose = getattr(debug, "pose", None)
             if pose is not None and pose.valid and int(round(t / dt)) % 10 == 0:
                 loc_errors.append(math.hypot(pose.x_m - r.x_m, pose.y_m - r.y_m))
             recorder.tick(sim, player, truth, frames=frames)
@@ -83,7 +89,10 @@ def run_episode(cfg: EpisodeConfig, player_factory: Callable | None = None,
             "ball_moves": stats["ball_moves"],
             "pushes": stats["pushes"],
             "throw_ins": stats["throw_ins"],
+            **rules.disturbance.summary,
+            "time_limit_s": time_limit_s,
             "transition_counts": counts,
+            **state_times.summary(),
             "localization_error_m_median": round(float(np.median(loc_errors)), 3) if loc_errors else None,
             "localization_error_m_p95": round(float(np.percentile(loc_errors, 95)), 3) if loc_errors else None,
             # once a second, for the evaluation's figures over all episodes' ticks

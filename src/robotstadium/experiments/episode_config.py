@@ -14,6 +14,7 @@ from pathlib import Path
 import numpy as np
 
 from robotstadium.errors import BadInput
+from robotstadium.experiments.disturbance import SHOVE_FORCE_N, DisturbanceProfile, PROFILES, resolve
 from robotstadium.experiments.video import VideoConfig, validate_video
 from robotstadium.field import DEFAULT_FIELD, FieldConfig, GoalColour
 
@@ -24,13 +25,13 @@ class EpisodeConfig:
     robot_pose: tuple[float, float, float] | None = None  # x_m, y_m, theta_rad; None: drawn from the seed
     ball_xy_m: tuple[float, float] | None = None
     start_fallen: str | None = None  # "front" | "back"
-    time_limit_s: float = 180.0
+    #: the disturbance profile (experiment/disturbance.py: none, paper, storm); the three
+    #: fields after it override the profile's values where given (None: the profile's)
+    disturb: str = "none"
+    time_limit_s: float | None = None
     move_ball_every_s: float | None = None
     push_every_s: float | None = None
-    #: magnitude range of a random shove, 0.1 s long, that *may* topple the robot: measured by
-    #: `motion-bench --sections pushes` (8 trials each, half of them walking), 10 N toppled 0/8,
-    #: 15 N 2/8, 20 N 3/8, 25 N 3/8, 30 N 6/8, 35 N 7/8 (with the standing balance)
-    push_force_n: tuple[float, float] = (10.0, 30.0)
+    push_force_n: tuple[float, float] = SHOVE_FORCE_N  # a shove's magnitude range (disturbance.py)
     attack: GoalColour = "yellow"
     video: bool = True
     video_config: VideoConfig = dc_field(default_factory=VideoConfig)
@@ -53,6 +54,10 @@ class EpisodeConfig:
     #: the effective configuration tree (config/) as plain data, recorded in the summary with its hash
     configuration: dict | None = dc_field(default=None, compare=False)
 
+    def disturbance(self) -> DisturbanceProfile:
+        """The profile with this configuration's overrides; an unknown name raises BadInput."""
+        return resolve(self.disturb, self.time_limit_s, self.move_ball_every_s, self.push_every_s)
+
 
 def validate(cfg: EpisodeConfig) -> None:
     """Bad input raises BadInput naming the value."""
@@ -61,7 +66,9 @@ def validate(cfg: EpisodeConfig) -> None:
         validate_video(cfg.video_config)
     if cfg.attack not in ("yellow", "blue"):
         raise BadInput(f"--attack must be yellow or blue, got {cfg.attack!r}")
-    if not (math.isfinite(cfg.time_limit_s) and 0 < cfg.time_limit_s <= 3600):
+    if cfg.disturb not in PROFILES:
+        raise BadInput(f"--disturb must be one of {', '.join(PROFILES)}; got {cfg.disturb!r}")
+    if cfg.time_limit_s is not None and not (math.isfinite(cfg.time_limit_s) and 0 < cfg.time_limit_s <= 3600):
         raise BadInput(f"time limit must be in (0, 3600] s, got {cfg.time_limit_s}")
     if cfg.start_fallen not in (None, "front", "back"):
         raise BadInput(f"--start-fallen must be front or back, got {cfg.start_fallen!r}")
@@ -107,4 +114,18 @@ def random_ball_spot(rng, cfg: EpisodeConfig, robot_x: float, robot_y: float) ->
             return x, y
 
 
-__all__ = ["EpisodeConfig", "validate", "draw_start", "random_ball_spot"]
+def nearby_ball_spot(rng, cfg: EpisodeConfig, ball_xy_m: tuple[float, float], robot_xy_m: tuple[float, float],
+                     distance_m: tuple[float, float], margin_m: float) -> tuple[float, float]:
+    """Where the paper's hand puts the ball: `distance_m` from where it lay, `margin_m` inside the
+    lines, away from the robot; anywhere (random_ball_spot) if 200 draws found no such spot."""
+    f = cfg.field
+    for _ in range(200):
+        r, angle = rng.uniform(*distance_m), rng.uniform(-math.pi, math.pi)
+        x, y = ball_xy_m[0] + r * math.cos(angle), ball_xy_m[1] + r * math.sin(angle)
+        if (abs(x) <= f.half_length_m - margin_m and abs(y) <= f.half_width_m - margin_m
+                and math.dist((x, y), robot_xy_m) > cfg.ball_move_clearance_m):
+            return float(x), float(y)
+    return random_ball_spot(rng, cfg, *robot_xy_m)
+
+
+__all__ = ["EpisodeConfig", "validate", "draw_start", "random_ball_spot", "nearby_ball_spot"]

@@ -1,8 +1,10 @@
 """The paper's experiment's rules, as the match has its referee: what happens after each physics step.
 
 The referee's view of the ball (touches, goals, the ball leaving the field and its throw-in), the
-referee's hand (the ball moved every so often, the robot shoved), and the falls it counts. The
-episode's loop only steps the player and the world and asks the rules whether the episode is over.
+referee's hand (the disturbance profile's moved ball and shoves, disturbance.py), and the falls it
+counts. The episode's loop only steps the player and the world and asks the rules whether the
+episode is over. The paper's moved ball waits for the robot's approach: the loop hands the rules
+the player's state from its debug, which nothing gives back to the player.
 """
 
 from __future__ import annotations
@@ -12,11 +14,11 @@ import math
 import numpy as np
 
 from robotstadium.experiments import ball_rules
-from robotstadium.experiments.episode_config import EpisodeConfig, random_ball_spot
+from robotstadium.experiments.episode_config import EpisodeConfig, nearby_ball_spot, random_ball_spot
 
 
 class EpisodeRules:
-    """`after_step(sim, truth)` once per control tick; True when the episode is over (a goal)."""
+    """`after_step(sim, truth, player_state)` once per control tick; True when the episode is over (a goal)."""
 
     def __init__(self, cfg: EpisodeConfig, recorder) -> None:
         self.cfg = cfg
@@ -25,13 +27,18 @@ class EpisodeRules:
         self.stats = {"falls": 0, "ball_moves": 0, "pushes": 0, "throw_ins": 0}
         self.outcome = "timeout"
         self.goal_time_s: float | None = None
-        self.next_move_s = cfg.move_ball_every_s or math.inf
-        self.next_push_s = cfg.push_every_s or math.inf
+        self.disturbance = cfg.disturbance()
+        self.next_move_s = self.disturbance.move_ball_every_s or math.inf
+        self.next_push_s = self.disturbance.push_every_s or math.inf
+        #: the approach in progress (paper profile): its trigger distance (None: no approach), and
+        #: the robot's last distance to the ball in it (the move fires when it comes within the trigger)
+        self.approach_trigger_m: float | None = None
+        self.approach_last_m = math.inf
         self.was_upright = cfg.start_fallen is None
         self.last_touch: str | None = None  # the goal colour attacked by whoever touched the ball last
 
-    def after_step(self, sim, truth) -> bool:
-        cfg, t = self.cfg, sim.time_s
+    def after_step(self, sim, truth, player_state: str | None = None) -> bool:
+        cfg, t, d = self.cfg, sim.time_s, self.disturbance
         r, b = truth.robots[0], truth.ball
         if math.hypot(b.x_m - r.x_m, b.y_m - r.y_m) < ball_rules.BALL_TOUCH_DISTANCE_M:
             self.last_touch = cfg.attack
@@ -48,19 +55,43 @@ class EpisodeRules:
             sim.place_ball(*event.replace_xy_m)
             self.stats["throw_ins"] += 1
         if t >= self.next_move_s:
-            self.next_move_s += cfg.move_ball_every_s
-            x, y = random_ball_spot(self.rng, cfg, r.x_m, r.y_m)
-            sim.place_ball(x, y)
-            self.stats["ball_moves"] += 1
-            self.recorder.event("ball_moved", t, {"x_m": x, "y_m": y})
+            self.next_move_s += d.move_ball_every_s
+            self._move_ball(sim, t, random_ball_spot(self.rng, cfg, r.x_m, r.y_m), "periodic")
+        self._approach_move(sim, t, (r.x_m, r.y_m), (b.x_m, b.y_m), player_state)
         if t >= self.next_push_s:
-            self.next_push_s += cfg.push_every_s
+            self.next_push_s += d.push_every_s
             angle = self.rng.uniform(-math.pi, math.pi)
             mag = self.rng.uniform(*cfg.push_force_n)
-            sim.push(0, (mag * math.cos(angle), mag * math.sin(angle), 0.0), 0.1)
+            sim.push(0, (mag * math.cos(angle), mag * math.sin(angle), 0.0), d.push_duration_s)
             self.stats["pushes"] += 1
             self.recorder.event("push", t, {"force_n": round(mag, 1), "angle_deg": round(math.degrees(angle), 1)})
         return False
+
+    def _move_ball(self, sim, t: float, xy: tuple[float, float], reason: str) -> None:
+        sim.place_ball(*xy)
+        self.stats["ball_moves"] += 1
+        self.recorder.event("ball_moved", t, {"x_m": xy[0], "y_m": xy[1], "reason": reason})
+
+    def _approach_move(self, sim, t: float, robot_xy, ball_xy, player_state: str | None) -> None:
+        """The paper's moved ball (disturbance.ApproachMove): once per approach, as the robot
+        comes within the approach's drawn distance of the ball; a player without a state is
+        always approaching."""
+        move = self.disturbance.approach_move
+        if move is None or self.stats["ball_moves"] >= move.max_moves:
+            return
+        if player_state is not None and player_state != move.state:
+            self.approach_trigger_m = None  # the approach is over
+            return
+        distance = math.dist(robot_xy, ball_xy)
+        if self.approach_trigger_m is None:  # a new approach: its own trigger distance
+            self.approach_trigger_m, self.approach_last_m = float(self.rng.uniform(*move.trigger_distance_m)), distance
+            return
+        came_within = distance <= self.approach_trigger_m < self.approach_last_m
+        self.approach_last_m = distance
+        if came_within and distance >= move.trigger_distance_m[0]:
+            spot = nearby_ball_spot(self.rng, self.cfg, ball_xy, robot_xy, move.move_distance_m, move.margin_m)
+            self._move_ball(sim, t, spot, "approach")
+            self.approach_trigger_m = None  # the moved ball begins the next approach
 
 
 __all__ = ["EpisodeRules"]

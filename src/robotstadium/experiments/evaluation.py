@@ -17,25 +17,20 @@ from typing import Callable
 
 import numpy as np
 
+from robotstadium.experiments import state_times
 from robotstadium.experiments.episode_config import EpisodeConfig
 
 CSV_FIELDS = ("episode", "seed", "outcome", "scored", "time_to_goal_s", "sim_time_s", "wall_time_s", "falls",
               "get_ups", "ball_moves", "localization_error_m_median", "transition_counts", "start")
 
 
-#: --disturb: the ball moved every this many seconds, and a shove every this many
-DISTURB_BALL_MOVE_EVERY_S = 20.0
-DISTURB_PUSH_EVERY_S = 30.0
-
-
-def episode_config(base_seed: int, episode: int, disturb: bool, time_limit_s: float,
+def episode_config(base_seed: int, episode: int, disturb: str, time_limit_s: float | None,
                    base: EpisodeConfig | None = None) -> EpisodeConfig:
-    """Episode `episode`'s configuration: `base` (player, settings, margins) with its own seed;
-    `disturb` moves the ball and shoves the robot at eval's fixed rates."""
+    """Episode `episode`'s configuration: `base` (player, settings, margins, the profile's overrides)
+    with its own seed, the disturbance profile `disturb` and the time limit (None: the profile's)."""
     base = base or EpisodeConfig()
-    return replace(base, seed=base_seed * 100_003 + episode, time_limit_s=time_limit_s, video=False, out_dir=None,
-                   move_ball_every_s=DISTURB_BALL_MOVE_EVERY_S if disturb else base.move_ball_every_s,
-                   push_every_s=DISTURB_PUSH_EVERY_S if disturb else base.push_every_s)
+    return replace(base, seed=base_seed * 100_003 + episode, disturb=disturb, time_limit_s=time_limit_s,
+                   video=False, out_dir=None)
 
 
 def _run_one(args: tuple[int, EpisodeConfig]) -> tuple[int, dict]:
@@ -75,9 +70,11 @@ class ResultStore:
             w.writerow(row)
 
 
-def evaluate(episodes: int, jobs: int, seed: int, disturb: bool, out_dir: Path, resume: bool, time_limit_s: float,
-             on_result: Callable[[int, dict], None] | None = None, base: EpisodeConfig | None = None) -> dict:
-    """`base` carries what every episode shares beyond the seed: the player and its settings."""
+def evaluate(episodes: int, jobs: int, seed: int, disturb: str, out_dir: Path, resume: bool,
+             time_limit_s: float | None, on_result: Callable[[int, dict], None] | None = None,
+             base: EpisodeConfig | None = None) -> dict:
+    """`base` carries what every episode shares beyond the seed: the player and its settings;
+    `disturb` names the disturbance profile (disturbance.py), `time_limit_s` None takes its limit."""
     wall0 = time.perf_counter()
     store = ResultStore(out_dir)
     results = store.done() if resume else {}
@@ -120,6 +117,7 @@ def aggregate(summaries: list[dict], wall_time_s: float) -> dict:
         "localization_error_m_median": round(float(np.median(loc)), 3) if loc else None,
         "localization_error_m_p95": round(float(np.percentile(loc, 95)), 3) if loc else None,
         "transition_coverage": coverage,
+        **state_times.aggregate(summaries),
         "outcomes": {k: sum(1 for s in summaries if s.get("outcome") == k) for k in ("goal", "own_goal", "timeout", "error")},
         "wall_time_s": round(wall_time_s, 1),
         "episodes_per_hour": round(n / wall_time_s * 3600, 1) if wall_time_s > 0 and n else None,
