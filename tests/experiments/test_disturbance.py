@@ -86,25 +86,28 @@ class _Recorder:
         self.events.append((kind, t, data))
 
 
-def _walk(rules, sim, ball, state_of, steps=400, speed_mps=0.3, dt=0.02):
-    """The robot walks straight at the ball from 3 m; the ball stays where the referee put it."""
-    robot = [ball[0] - 3.0, ball[1]]
+def _walk(rules, sim, ball, state, steps=400, speed_mps=0.3, dt=0.02, notices=True):
+    """The robot walks straight at the ball from 3 m; the ball stays where the referee put it.
+    A robot that `notices` a moved ball searches it for a tick (E3) and approaches it anew from 3 m."""
+    robot, searching = [ball[0] - 3.0, ball[1]], False
     for k in range(steps):
         sim.time_s += dt
         d = math.dist(robot, ball)
         if d > 0.3:
             robot = [robot[0] + (ball[0] - robot[0]) / d * speed_mps * dt, robot[1] + (ball[1] - robot[1]) / d * speed_mps * dt]
-        rules.after_step(sim, _Truth([_Xy(*robot)], _Xy(*ball)), state_of(k))
+        rules.after_step(sim, _Truth([_Xy(*robot)], _Xy(*ball)), "E3" if searching else state)
+        searching = False
         if sim.placed and tuple(ball) != sim.placed[-1]:
             yield robot, tuple(ball), sim.placed[-1]
             ball = list(sim.placed[-1])
-            robot = [ball[0] - 3.0, ball[1]]  # the next approach starts 3 m away again
+            if notices:
+                robot, searching = [ball[0] - 3.0, ball[1]], state is not None
 
 
 def test_the_paper_moves_the_ball_once_per_approach_as_the_robot_comes_near():
     cfg = EpisodeConfig(disturb="paper", seed=5)
     rules, sim = EpisodeRules(cfg, _Recorder()), _Sim()
-    moves = list(_walk(rules, sim, [1.0, 0.0], lambda k: "E5", steps=3000))
+    moves = list(_walk(rules, sim, [1.0, 0.0], "E5", steps=3000))
     assert len(moves) == 3 and rules.stats["ball_moves"] == 3  # at most 3 an episode
     f = cfg.field
     for robot, old, new in moves:
@@ -116,9 +119,15 @@ def test_the_paper_moves_the_ball_once_per_approach_as_the_robot_comes_near():
 
 def test_the_paper_leaves_the_ball_alone_outside_the_approach_state():
     rules, sim = EpisodeRules(EpisodeConfig(disturb="paper", seed=5), _Recorder()), _Sim()
-    assert list(_walk(rules, sim, [1.0, 0.0], lambda k: "E6")) == []
-    assert list(_walk(EpisodeRules(EpisodeConfig(disturb="none"), _Recorder()), _Sim(), [1.0, 0.0],
-                      lambda k: "E5")) == []
+    assert list(_walk(rules, sim, [1.0, 0.0], "E6")) == []
+    assert list(_walk(EpisodeRules(EpisodeConfig(disturb="none"), _Recorder()), _Sim(), [1.0, 0.0], "E5")) == []
+
+
+def test_one_move_per_stay_in_e5_and_a_player_without_a_state_always_approaches():
+    stays = EpisodeRules(EpisodeConfig(disturb="paper", seed=5), _Recorder())
+    assert len(list(_walk(stays, _Sim(), [1.0, 0.0], "E5", steps=3000, notices=False))) == 1
+    stateless = EpisodeRules(EpisodeConfig(disturb="paper", seed=5), _Recorder())
+    assert len(list(_walk(stateless, _Sim(), [1.0, 0.0], None, steps=3000))) == 3
 
 
 def test_state_times_count_every_state_of_the_role_and_each_visit():

@@ -5,9 +5,8 @@ when the ball is moved and when the robot is shoved:
 
 - ``none``: nothing disturbs the robot; 180 s.
 - ``paper``: the ball is moved while the robot walks to it. Once per approach (a stay in the
-  approach state E5 towards one spot of the ball: it ends when the robot leaves E5 or the ball is
-  moved), when the robot is between 1.0 m and a distance drawn per approach from [1.0, 2.0] m of the
-  ball (ground truth: the referee's view), the ball is put 0.5-1.5 m from where it lay, at least
+  approach state E5), as the robot comes within a distance drawn per approach from [1.0, 2.0] m
+  of the ball (ground truth: the referee's view), the ball is put 0.5-1.5 m from where it lay, at least
   0.3 m inside the lines (and, as every moved ball, at least `ball_move_clearance_m` from the
   robot); at most 3 moves an episode. A shove every 30 s. 300 s.
 - ``storm``: the ball put anywhere on the field every 20 s, a shove every 30 s; 180 s.
@@ -18,7 +17,7 @@ periodic ball move replaces the profile's own (periodic or on approach).
 
 The approach move needs the robot's state: the rules read it from the player's debug (what the
 video shows, never fed back to the player). A player without a state is taken to be approaching
-all the time, so the distance alone triggers its moves.
+all the time, each move beginning its next approach, so the distance alone triggers its moves.
 """
 
 from __future__ import annotations

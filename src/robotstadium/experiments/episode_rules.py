@@ -34,6 +34,7 @@ class EpisodeRules:
         #: the robot's last distance to the ball in it (the move fires when it comes within the trigger)
         self.approach_trigger_m: float | None = None
         self.approach_last_m = math.inf
+        self.approach_moved = False  # this approach's one move is done
         self.was_upright = cfg.start_fallen is None
         self.last_touch: str | None = None  # the goal colour attacked by whoever touched the ball last
 
@@ -73,14 +74,16 @@ class EpisodeRules:
         self.recorder.event("ball_moved", t, {"x_m": xy[0], "y_m": xy[1], "reason": reason})
 
     def _approach_move(self, sim, t: float, robot_xy, ball_xy, player_state: str | None) -> None:
-        """The paper's moved ball (disturbance.ApproachMove): once per approach, as the robot
-        comes within the approach's drawn distance of the ball; a player without a state is
-        always approaching."""
+        """The paper's moved ball (disturbance.ApproachMove): once per approach (a stay in E5), as
+        the robot comes within the approach's drawn distance of the ball; a player without a
+        state is always approaching, and each move begins its next approach."""
         move = self.disturbance.approach_move
         if move is None or self.stats["ball_moves"] >= move.max_moves:
             return
         if player_state is not None and player_state != move.state:
-            self.approach_trigger_m = None  # the approach is over
+            self.approach_trigger_m, self.approach_moved = None, False  # the approach is over
+            return
+        if self.approach_moved:
             return
         distance = math.dist(robot_xy, ball_xy)
         if self.approach_trigger_m is None:  # a new approach: its own trigger distance
@@ -91,7 +94,9 @@ class EpisodeRules:
         if came_within and distance >= move.trigger_distance_m[0]:
             spot = nearby_ball_spot(self.rng, self.cfg, ball_xy, robot_xy, move.move_distance_m, move.margin_m)
             self._move_ball(sim, t, spot, "approach")
-            self.approach_trigger_m = None  # the moved ball begins the next approach
+            # the approach ends when the robot leaves E5; a robot that tells no state begins a
+            # new one with the moved ball
+            self.approach_trigger_m, self.approach_moved = None, player_state is not None
 
 
 __all__ = ["EpisodeRules"]
