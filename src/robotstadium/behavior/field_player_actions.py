@@ -14,7 +14,7 @@ from robotstadium.behavior import head, kick_plan
 from robotstadium.behavior.kick_approach import kick_request, step_to_kick, walk
 from robotstadium.behavior.field_player_config import FieldPlayerConfig
 from robotstadium.behavior.field_player_guards import turn_done
-from robotstadium.behavior.geometry import (direction_rad, detour_waypoint, field_to_robot, kick_direction_rad,
+from robotstadium.behavior.geometry import (Point, direction_rad, detour_waypoint, field_to_robot, kick_direction_rad,
                                             post_heading_correction_rad, wrap_rad)
 from robotstadium.behavior.situation import BehaviorMemory, Situation
 from robotstadium.behavior.walk_control import walk_velocities
@@ -72,7 +72,7 @@ def enter(state: str, event: str | None, s: Situation, m: BehaviorMemory, c: Fie
         _start_sweep(s, m, c)
     elif state == "E5":
         m.start_phase("walk", s.time_s)
-        m.plan_ball = s.ball_field
+        m.plan_ball = ball_rest_point(s, c, field)
     elif state == "E6":
         m.kick_style, m.kick_side_sign = kick_plan.choose_style(s, c, field)
         m.kick_foot = kick_plan.choose_foot(m.kick_style, m.kick_side_sign, s.ball_rel)
@@ -133,12 +133,31 @@ def act_e4(s, m, c, field) -> MotionRequest:
 
 
 def _approach_target(robot, ball, c: FieldPlayerConfig, field: FieldConfig, colour: str) -> tuple[float, float]:
-    """E5's goal: a point behind the ball on the kick line, or first a detour around the ball."""
+    """E5's goal: a point behind the ball on the kick line, or first a detour around the ball.
+    The point leads the robot: farther behind the ball while the robot is far, it slides towards
+    the ball as the robot comes near, so the path curves onto the kick line and ends on it facing
+    the goal (E6 then has little left to turn)."""
     direction = kick_direction_rad(ball, field, colour)
     detour = detour_waypoint(robot, ball, direction, c.approach_behind_m, c.detour_radius_m)
     if detour is not None:
         return detour
-    return (ball[0] - c.approach_behind_m * math.cos(direction), ball[1] - c.approach_behind_m * math.sin(direction))
+    lead = min(c.approach_lead_max_m, c.approach_lead_fraction * max(0.0, math.dist(robot, ball) - c.approach_behind_m))
+    behind = c.approach_behind_m + lead
+    return (ball[0] - behind * math.cos(direction), ball[1] - behind * math.sin(direction))
+
+
+def ball_rest_point(s: Situation, c: FieldPlayerConfig, field: FieldConfig) -> Point | None:
+    """Where the ball will come to rest: a rolling ball (the ball filter's velocity) decelerates
+    at the ball's rolling deceleration; a ball at rest is where it lies."""
+    if s.ball_field is None:
+        return None
+    vx, vy = s.ball_velocity_mps
+    speed = math.hypot(vx, vy)
+    if speed < c.ball_rolling_mps:
+        return s.ball_field
+    run_m = speed / (2.0 * field.ball.rolling_deceleration_mps2)  # v^2 / 2a, per unit of v
+    x, y = s.ball_field[0] + vx * run_m, s.ball_field[1] + vy * run_m
+    return (min(max(x, -field.half_length_m), field.half_length_m), min(max(y, -field.half_width_m), field.half_width_m))
 
 
 def act_e5(s, m, c, field) -> MotionRequest:
@@ -150,12 +169,14 @@ def act_e5(s, m, c, field) -> MotionRequest:
         return walk(s, m, vx, vy, vth, look, c.walk)
     robot = (s.pose.x_m, s.pose.y_m)
     target = _approach_target(robot, m.plan_ball, c, field, s.attack_colour) if m.plan_ball else None
-    # Replan when the ball has moved away from the plan, or when the plan's end is reached with
-    # the ball still not at the feet (it crept on while the robot walked).
-    moved = target is not None and math.dist(m.plan_ball, s.ball_field) > c.replan_distance_m
+    # The plan ends behind where the ball will rest; replan when that has moved away from the
+    # plan (a moved ball, a rolling one), or when the plan's end is reached with the ball still
+    # not at the feet (it crept on while the robot walked).
+    rest = ball_rest_point(s, c, field)
+    moved = target is not None and math.dist(m.plan_ball, rest) > c.replan_distance_m
     if target is None or moved or math.dist(robot, target) < c.replan_arrived_m:
         m.replans += moved  # counted: the ball was moved (or rolled) away from the plan
-        m.plan_ball = s.ball_field
+        m.plan_ball = rest
         target = _approach_target(robot, m.plan_ball, c, field, s.attack_colour)
     direction = kick_direction_rad(m.plan_ball, field, s.attack_colour)
     target_rel, heading = field_to_robot(s.pose, *target), wrap_rad(direction - s.pose.theta_rad)

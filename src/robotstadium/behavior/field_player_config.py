@@ -73,6 +73,8 @@ class FieldPlayerConfig:
     ball_radius_m: float = DEFAULT_FIELD.ball.radius_m  # the ball's centre is this high
     ball_carry_s: float = 1.0  # a sighting this recent, carried by odometry, is the ball's position
     replan_distance_m: float = 0.15  # the ball moved this far from the plan: replan
+    #: faster than this the ball rolls: E5 plans behind where it will come to rest *(choice)*
+    ball_rolling_mps: float = 0.25
     replan_arrived_m: float = 0.05  # the plan's end reached without T9: replan from the ball now
     inconsistent_m: float = 0.15  # ... and still this much beyond T9's distance: walk at the ball
     bottom_camera_below_m: float = 0.7  # track the ball with the bottom camera nearer than this
@@ -83,12 +85,21 @@ class FieldPlayerConfig:
     image_width_px: int = nao.CAMERA_WIDTH_PX
     image_height_px: int = nao.CAMERA_HEIGHT_PX
     # --- approach and kick stance (E5, E6) -------------------------------------------------
-    approach_behind_m: float = 0.25  # E5 walks to this far behind the ball, on the kick line
+    approach_behind_m: float = 0.25  # E5 walks to this far behind the ball, on the kick line ...
+    #: ... through a point that leads it onto the line: this fraction of its distance farther
+    #: behind, at most this much *(choice)*
+    approach_lead_fraction: float = 0.4
+    approach_lead_max_m: float = 0.6
     detour_radius_m: float = 0.35  # pass the ball at this distance when on its goal side
     #: where the ball must lie for each kick, and how precisely, is the motion's (motion.kicks);
     #: T10 wants it within this fraction of the kick's own tolerance
     kick_tolerance_scale: float = 1.0
     kick_heading_tolerance_rad: float = 7.0 * DEG  # 3 m away: 0.37 m off, inside the posts
+    #: a ball farther than this from the kick's aim cannot score with one kick (the forward kick
+    #: rolls 3.6-3.7 m, motion-bench) ...
+    kick_reach_m: float = 3.3
+    #: ... and is kicked towards the goal within this heading, then followed and kicked again
+    far_kick_heading_tolerance_rad: float = 20.0 * DEG
     positioned_hold_s: float = 0.2  # inside the tolerances this long: T10
     #: T10 also wants the ball seen this recently: a ball carried by odometry alone may have been
     #: taken away (the paper's moved ball), and a kick at its old spot kicks the air
@@ -97,7 +108,9 @@ class FieldPlayerConfig:
     #: of the kick (standing still they did not); the forward kick never did
     side_kick_enabled: bool = False
     side_kick_window_rad: float = 20.0 * DEG  # goal direction within 90 +- this: side kick
-    fine_position_within_m: float = 0.2  # nearer the stance: walk_to steps from the ball percept
+    fine_position_within_m: float = 0.2  # nearer the stance: walk_to steps from the ball percept ...
+    #: E6's first walk_to step is asked for while still walking (no stop to judge first)
+    step_while_walking: bool = True
     fine_exit_factor: float = 2.0  # ... until the ball is this many times farther off the spot
     fine_step_timeout_s: float = 8.0  # a walk_to step not done by then: stand and judge again
     fine_replan_m: float = 0.08  # the ball this far from where the step plan expects it (beyond the sway): replan

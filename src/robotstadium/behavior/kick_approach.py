@@ -61,24 +61,35 @@ def _stand_and_judge(s, m, look: HeadRequest) -> MotionRequest:
     return MotionRequest("stand", head=look, request_id=m.request_id)
 
 
+def _start_step(s, m, c, field) -> None:
+    m.settled = False
+    m.new_request()
+    m.fine_request_id = m.request_id
+    m.fine_plan_ball, m.fine_plan_odometry, m.fine_started_s = s.ball_rel, s.motion.odometry, s.time_s
+    m.fine_target = fine_step_target(s, m, c, field)
+
+
 def _fine_step(s, m, c, field, look: HeadRequest) -> MotionRequest:
-    """Stand, judge, step: the ball's position is judged only while the robot stands still (the
-    walk sways the torso by centimetres), and every walk_to step starts from a standstill (one
-    asked for while walking may never arrive)."""
+    """Step, judge, step: a walk_to step (dx, dy and the turn at once, closed on odometry) from
+    the ball percept, asked for at once even while walking; the ball's position is judged when
+    the step has ended and the robot stands (the walk sways the torso by centimetres)."""
     if m.settled:
         if not s.motion_finished(m.request_id) or kick_plan.tolerance_error(s, m, c, field) < 1.0:
             # still settling, or on the spot: kick_plan.positioned fires T10 after the hold time
             return MotionRequest("stand", head=look, request_id=m.request_id)
-        m.settled = False  # off the spot: one step from here
-        m.new_request()
-        m.fine_request_id = m.request_id
-        m.fine_plan_ball, m.fine_plan_odometry, m.fine_started_s = s.ball_rel, s.motion.odometry, s.time_s
-        m.fine_target = fine_step_target(s, m, c, field)
+        _start_step(s, m, c, field)  # off the spot: one step from here
     elif m.fine_request_id != m.request_id:
-        return _stand_and_judge(s, m, look)  # just came near, walking: stop first
+        if not c.step_while_walking:
+            return _stand_and_judge(s, m, look)  # just came near, walking: stop first
+        _start_step(s, m, c, field)
     expected = carry_point(m.fine_plan_ball, m.fine_plan_odometry, s.motion.odometry)
     ball_moved = math.dist(expected, s.ball_rel) > c.fine_replan_m
-    if s.motion_finished(m.request_id) or ball_moved or s.time_s - m.fine_started_s > c.fine_step_timeout_s:
+    if s.motion_finished(m.request_id):
+        # the step has ended standing: judge from here, under the step's request (a new stand
+        # request would start the stand transition again)
+        m.settled = True
+        return MotionRequest("stand", head=look, request_id=m.request_id)
+    if ball_moved or s.time_s - m.fine_started_s > c.fine_step_timeout_s:
         return _stand_and_judge(s, m, look)
     dx, dy, dtheta = m.fine_target
     return MotionRequest("walk_to", dx_m=dx, dy_m=dy, dtheta_rad=dtheta, head=look, request_id=m.request_id)
@@ -95,7 +106,9 @@ def step_to_kick(s, m, c, field) -> MotionRequest:
     # (hysteresis): flapping between the two modes sent a new request every few ticks.
     stepping = m.settled or m.fine_request_id != -1
     within = c.fine_position_within_m * (c.fine_exit_factor if stepping else 1.0)
-    if stance is None or math.hypot(s.ball_rel[0] - want[0], s.ball_rel[1] - want[1]) < within:
+    near = math.hypot(s.ball_rel[0] - want[0], s.ball_rel[1] - want[1]) < within
+    turned = stepping or abs(kick_plan.heading_error_rad(s, m, c, field)) < kick_plan.heading_tolerance_rad(s, c, field)
+    if stance is None or (near and turned):
         return _fine_step(s, m, c, field, look)
     m.settled, m.fine_request_id = False, -1
     m.fine_plan_ball = None

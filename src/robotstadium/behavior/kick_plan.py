@@ -12,7 +12,7 @@ from __future__ import annotations
 import math
 
 from robotstadium.behavior.field_player_config import FieldPlayerConfig
-from robotstadium.behavior.geometry import Point, kick_direction_rad, kick_stance, wrap_rad
+from robotstadium.behavior.geometry import Point, kick_aim, kick_direction_rad, kick_stance, wrap_rad
 from robotstadium.behavior.situation import BehaviorMemory, Situation
 from robotstadium.field import FieldConfig
 from robotstadium.motion.kicks import KickGeometry
@@ -73,6 +73,16 @@ def heading_error_rad(s: Situation, m: BehaviorMemory, c: FieldPlayerConfig, fie
     return wrap_rad(target.theta_rad - s.pose.theta_rad)
 
 
+def heading_tolerance_rad(s: Situation, c: FieldPlayerConfig, field: FieldConfig) -> float:
+    """How far the kick may point off its direction: a ball farther from the goal than a kick
+    reaches is kicked towards it anyway and followed, and that kick needs no precision."""
+    if s.ball_field is None:
+        return c.kick_heading_tolerance_rad
+    aim = kick_aim(s.ball_field, field, s.attack_colour)
+    far = math.dist(s.ball_field, aim) > c.kick_reach_m
+    return c.far_kick_heading_tolerance_rad if far else c.kick_heading_tolerance_rad
+
+
 def tolerance_error(s: Situation, m: BehaviorMemory, c: FieldPlayerConfig, field: FieldConfig) -> float:
     """The worst kick-stance error (ball along x, along y, heading), each in units of its tolerance (< 1: inside)."""
     if s.ball_rel is None:
@@ -80,7 +90,7 @@ def tolerance_error(s: Situation, m: BehaviorMemory, c: FieldPlayerConfig, field
     target, g = ball_target(m, c), _geometry(m, c)
     return max(abs(s.ball_rel[0] - target[0]) / (g.tolerance_x_m * c.kick_tolerance_scale),
                abs(s.ball_rel[1] - target[1]) / (g.tolerance_y_m * c.kick_tolerance_scale),
-               abs(heading_error_rad(s, m, c, field)) / c.kick_heading_tolerance_rad)
+               abs(heading_error_rad(s, m, c, field)) / heading_tolerance_rad(s, c, field))
 
 
 def positioned(s: Situation, m: BehaviorMemory, c: FieldPlayerConfig, field: FieldConfig) -> float | None:
