@@ -17,12 +17,23 @@ behavior are compared on the same episodes and the same reward.
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import numpy as np
 
 from robotstadium.envs.observations import CAMERA_IDS
 from robotstadium.envs.skills_motion import SkillsMotion
 from robotstadium.player import Player, PlayerConfig
+from robotstadium.player_settings import DEFAULT_PLAYER_SETTINGS, PlayerSettings
 from robotstadium.representations import CameraImage, SensorFrame
+
+
+def _skills_settings() -> PlayerSettings:
+    """The player's defaults but E6's first step from a standstill: SkillsMotion steers a walk_to
+    by velocities of its own, and switched to one mid-walk the robot fell (3 falls in 70 s)."""
+    s = DEFAULT_PLAYER_SETTINGS
+    field_player = replace(s.behavior.field_player, step_while_walking=False)
+    return replace(s, behavior=replace(s.behavior, field_player=field_player))
 
 
 class FsmPolicy:
@@ -43,7 +54,7 @@ class FsmPolicy:
         return cls(base.decision_period_s, base.config.attack)
 
     def reset(self) -> None:
-        self.player = Player(PlayerConfig(attack=self.attack))
+        self.player = Player(PlayerConfig(attack=self.attack, settings=_skills_settings()))
         self.motion = SkillsMotion()
         self.player.motion = self.motion  # the automaton's requests become skills actions
         self.steps = 0

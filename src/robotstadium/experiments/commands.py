@@ -12,7 +12,7 @@ from typing import Optional
 import typer
 
 from robotstadium.config.options import CONFIG_OPTION, SET_OPTION, ConfigFile, Sets, effective, write_config
-from robotstadium.experiments.command_inputs import (DISTURB_OPTION, MOVE_BALL_OPTION, PUSH_OPTION, check_viewer,
+from robotstadium.experiments.episode_commands import (DISTURB_OPTION, MOVE_BALL_OPTION, PUSH_OPTION, check_viewer,
                                                      floats, video_config_from)
 from robotstadium.errors import EXIT_INTERRUPTED, fail as _fail, report_bad_input_in
 
