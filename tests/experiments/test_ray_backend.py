@@ -103,9 +103,11 @@ def test_ray_plays_the_same_episodes_as_the_local_pool(tmp_path):
 
 def test_a_cluster_resumes_a_local_eval_and_a_dead_worker_loses_only_its_episode(tmp_path, cluster):
     address, auth = cluster
-    first = cli("eval", "--episodes", "1", *SHORT, "--out", str(tmp_path / "eval"))
+    first = cli("eval", "--episodes", "2", *SHORT, "--out", str(tmp_path / "eval"))
     assert first.returncode == 0, first.stderr
     local_row = rows(tmp_path / "eval")["0"]
+    with sqlite3.connect(tmp_path / "eval" / "episodes.sqlite") as db:  # as an interrupted eval leaves it
+        db.execute("DELETE FROM episodes WHERE episode = 1")
     rest = cli("eval", "--episodes", "2", *SHORT, "--resume", "--backend", "ray", "--address", address,
                "--out", str(tmp_path / "eval"), env=auth)
     assert rest.returncode == 0, rest.stderr

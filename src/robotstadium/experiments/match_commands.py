@@ -14,7 +14,8 @@ from robotstadium.config.options import (
     CONFIG_OPTION, OVERWRITE_OPTION, SET_OPTION, ConfigFile, Sets, effective, write_config,
 )
 from robotstadium.errors import EXIT_INTERRUPTED, fail as _fail, report_bad_input_in
-from robotstadium.experiments.commands import check_player_spec, check_viewer, video_option
+from robotstadium.experiments.commands import check_player_spec
+from robotstadium.experiments.episode_commands import check_viewer, video_config_from
 from robotstadium.outputs import check_folder, default_folder, prepare_folder, write_json
 from robotstadium.seeds import check_seed
 
@@ -84,7 +85,7 @@ def match(
     for option, spec in (("--team-a", m.team_a), ("--team-b", m.team_b)):
         check_player_spec(spec, option, PlayerContext(team_number=1, players_per_team=players_per_team,
                                                       settings=configuration.player_settings))
-    video_config = video_option(video_size, video_fps)
+    video_config = video_config_from(video_size, video_fps)
     check_viewer(viewer)
     prepare_folder(out_dir, overwrite=overwrite)
     write_config(out_dir, configuration)

@@ -13,6 +13,7 @@ from robotstadium.config.options import (
     CONFIG_OPTION, OVERWRITE_OPTION, SET_OPTION, ConfigFile, Sets, effective, write_config,
 )
 from robotstadium.errors import EXIT_INTERRUPTED, fail, report_bad_input_in
+from robotstadium.experiments.episode_commands import DISTURB_OPTION
 from robotstadium.experiments.options import ADDRESS_OPTION, BACKEND_OPTION, episodes_backend
 from robotstadium.outputs import check_folder, default_folder, prepare_folder
 from robotstadium.seeds import check_seed
@@ -58,7 +59,7 @@ def sweep(
     jobs: int = typer.Option(2, "--jobs"),
     seed: Optional[int] = typer.Option(None, "--seed", help="experiment.seed, default 0: the episodes' seeds and "
                                        "the random points"),
-    disturb: bool = typer.Option(False, "--disturb", help="a ball move every 20 s and a push every 30 s"),
+    disturb: Optional[str] = DISTURB_OPTION,
     time_limit: Optional[float] = typer.Option(None, "--time-limit", help="simulated seconds per episode"),
     player: Optional[str] = typer.Option(None, "--player", help="NAME or MODULE:FACTORY (experiment.player)"),
     config_file: ConfigFile = CONFIG_OPTION,
@@ -86,7 +87,7 @@ def sweep(
     from robotstadium.experiments.sweep_plots import save_sweep_plots
     from robotstadium.experiments.sweep_store import SweepStore
 
-    flags = {"experiment.seed": seed, "experiment.disturb": disturb or None, "experiment.time_limit_s": time_limit,
+    flags = {"experiment.seed": seed, "experiment.disturb": disturb, "experiment.time_limit_s": time_limit,
              "experiment.player": player}
     configuration = effective(config_file, sets, flags)
     points, bounds, option = _points(grid, random, samples, configuration.experiment.seed)

@@ -9,7 +9,10 @@ from pathlib import Path
 import typer
 
 from robotstadium.errors import fail
-from robotstadium.tools.motion_tuning import TUNABLE
+
+#: the motions motion-tune knows how to judge (tools.motion_tuning imports the stadium: not here,
+#: so that commands which render nothing start no OpenGL probe)
+TUNABLE = ("get_up_front", "roll_over_back")
 
 
 def motion_tune(

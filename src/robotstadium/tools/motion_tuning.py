@@ -35,7 +35,6 @@ from robotstadium.representations import MotionRequest, SensorFrame
 from robotstadium.stadium.snapshot import SimSnapshot, restore, snapshot
 from robotstadium.tools.motion_bench_pushes import shove, start_trial
 
-TUNABLE = ("get_up_front", "roll_over_back")
 SHOVE_N = 40.0  # the get-up bench's shove: it topples a standing or walking robot from any side
 
 
