@@ -41,6 +41,10 @@ class GetUpConfig:
     roll_over_when_front: bool = False  # the paper's way: roll onto the back, then the back get-up
     roll_over_when_back: bool = True  # this model's way: roll onto the front, then the front get-up
     max_attempts: int = 8
+    #: once this many rises have begun in one get-up, the next ones play `get_up_front_careful`
+    #: (the same poses, slower): the quick rise failed three times from the test's front fall
+    #: (seed 2), where the careful one stands at its first try
+    careful_after_rises: int = 1
     time_scale: float = 1.0  # every keyframe of a rise (not of a roll) takes this times its time
     settle_s: float = 0.3  # lie still this long before starting (the bounce after the impact)
     upright_wait_s: float = 0.6  # after the motion, time for the detector to confirm "upright"
@@ -93,9 +97,10 @@ class GetUp:
         self._motion_over_s: float | None = None
         self._back_since_s: float | None = None  # a rise from the front found lying on the back
         self._rolls_begun = 0  # rolls from the back in this get-up: all but the last have failed
+        self._rises_begun = 0  # rises from the front in this get-up: all but the last have failed
 
     def start(self, frame: SensorFrame, fall_state: FallState) -> None:
-        self.attempts = self._rolls_begun = 0
+        self.attempts = self._rolls_begun = self._rises_begun = 0
         self.finished = self.succeeded = False
         self._player = None
         self._motion_over_s = None
@@ -122,6 +127,10 @@ class GetUp:
             if self._rolls_begun % 2 == 1:
                 motion = _mirrored(self.motion_name)
             self._rolls_begun += 1
+        if self.motion_name == "get_up_front":
+            if self._rises_begun >= self.config.careful_after_rises:
+                motion = _motion("get_up_front_careful")
+            self._rises_begun += 1
         if self.config.time_scale != 1.0 and self.motion_name not in ROLLS:
             motion = motion.scaled(self.config.time_scale)
         self._player = KeyframePlayer(motion, frame)
