@@ -83,7 +83,7 @@ def test_no_gamecontroller_or_a_silent_one_is_named_within_10_s():
     assert time.monotonic() - start < 10.0
 
 
-def test_the_match_command_exits_2_naming_the_host_it_cannot_reach():
+def test_the_match_command_exits_2_naming_the_host_it_cannot_reach(tmp_path):
     from robotstadium.experiments import commands, match_commands
 
     app = typer.Typer()
@@ -91,7 +91,7 @@ def test_the_match_command_exits_2_naming_the_host_it_cannot_reach():
     match_commands.register(app)
     start = time.monotonic()
     result = CliRunner().invoke(app, ["match", "--gamecontroller", "external", "--gc-host", "127.0.0.1",
-                                      "--no-video", "--half-s", "5"])
+                                      "--no-video", "--half-s", "5", "--out", str(tmp_path / "match")])
     assert result.exit_code == 2 and "127.0.0.1" in result.stderr and "Traceback" not in result.stderr
     assert time.monotonic() - start < 10.0
     bad = CliRunner().invoke(app, ["match", "--gamecontroller", "webots"])
