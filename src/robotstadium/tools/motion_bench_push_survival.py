@@ -4,6 +4,10 @@ Walking robots walk forwards at the walk's full speed; standing ones stand. Each
 the torso, 0.1 s long, of a fixed impulse (2.0 N*s walking, 2.5 N*s standing: SPEC 4b turns them
 into 0.41 and 0.51 m/s of body velocity), after 3 s, and is judged from ground truth 3 s later.
 A survivor may have stepped: only a torso or a knee on the carpet counts as a fall.
+
+The walk is deterministic, so a push 3 s into every walk lands in the same moment of the gait
+(the right foot late in its swing): `push_survival_walking` is that moment's figure. The
+`_any_phase` trials add a seeded delay of up to one gait cycle (two steps), the same directions.
 """
 
 from __future__ import annotations
@@ -18,6 +22,7 @@ from robotstadium.stadium.simulation import Placement, Simulation, StadiumConfig
 
 from robotstadium import nao
 from robotstadium.motion.engine import MotionEngine
+from robotstadium.motion.walk import WalkConfig
 from robotstadium.motion.walk_limits import WALK_LIMITS
 from robotstadium.representations import MotionRequest
 
@@ -31,6 +36,7 @@ class PushSurvivalConfig:
     trials_per_kind: int = 40
     before_s: float = 3.0
     after_s: float = 3.0
+    any_phase: bool = True  # also the walking trials at a random moment of the gait
 
     def __post_init__(self) -> None:
         for name in ("walking_impulse_ns", "standing_impulse_ns", "before_s", "after_s"):
@@ -43,15 +49,15 @@ class PushSurvivalConfig:
 
 def push_trial(sim: Simulation, seed: int, impulse_ns: float, angle_rad: float, walking: bool,
                config: PushSurvivalConfig = PushSurvivalConfig(), video=None,
-               engine: MotionEngine | None = None) -> bool:
-    """True when the robot is still on its feet `after_s` after the shove."""
+               engine: MotionEngine | None = None, delay_s: float = 0.0) -> bool:
+    """True when the robot is still on its feet `after_s` after the shove (at before_s + delay_s)."""
     frames = sim.reset(seed, [Placement(-1.0, 0.0, 0.0)])
     engine = engine or MotionEngine()
     engine.reset(frames[0])
     request = (MotionRequest(kind="walk", vx_mps=WALK_LIMITS.max_forward_mps, request_id=1) if walking
                else MotionRequest(request_id=1))
     dt = sim.config.control_timestep_s
-    push_tick = int(round(config.before_s / dt))
+    push_tick = int(round((config.before_s + delay_s) / dt))
     force_n = impulse_ns / PUSH_DURATION_S
     for k in range(push_tick + int(round(config.after_s / dt))):
         if k == push_tick:
@@ -85,6 +91,17 @@ def bench_push_survival(seed: int, config: PushSurvivalConfig = PushSurvivalConf
         out[f"push_survival_{kind}"] = round(survived / config.trials_per_kind, 3)
         out[f"push_impulse_{kind}_ns"] = impulse
         out[f"push_trials_{kind}"] = config.trials_per_kind
+    if config.any_phase:
+        cycle_s = 2.0 * WalkConfig().step_duration_s
+        survived = 0
+        for k in range(config.trials_per_kind):
+            angle, delay = float(rng.uniform(-math.pi, math.pi)), float(rng.uniform(0.0, cycle_s))
+            ok = push_trial(sim, seed * 1000 + 500 + k, config.walking_impulse_ns, angle, True, config, delay_s=delay)
+            survived += ok
+            log(f"push walking {config.walking_impulse_ns:.1f} N*s from {math.degrees(angle):+.0f} deg, "
+                f"{delay:.2f} s later: {'stood' if ok else 'FELL'}")
+        out["push_survival_walking_any_phase"] = round(survived / config.trials_per_kind, 3)
+        out["push_trials_walking_any_phase"] = config.trials_per_kind
     out["push_delta_v_walking_mps"] = round(config.walking_impulse_ns / nao.TOTAL_MASS_KG, 3)
     out["push_delta_v_standing_mps"] = round(config.standing_impulse_ns / nao.TOTAL_MASS_KG, 3)
     return out
