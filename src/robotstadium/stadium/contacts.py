@@ -36,7 +36,8 @@ class ContactWatch:
     """`observe` after each physics step; `begin_tick` before a control tick's steps."""
 
     def __init__(self, model: mujoco.MjModel) -> None:
-        self._robot = robot_of_geom(model)
+        #: for every geom the robot it belongs to, or -1 (a list: read per contact in Python)
+        self.robot_of: list[int] = robot_of_geom(model).tolist()
         self._ball = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_GEOM, BALL_GEOM)
         if self._ball < 0:
             raise KeyError(BALL_GEOM)
@@ -57,14 +58,17 @@ class ContactWatch:
     def observe(self, data: mujoco.MjData, time_s: float) -> None:
         if data.ncon == 0:
             return
-        geoms = data.contact.geom
-        robots = self._robot[geoms]
-        on_ball = geoms == self._ball
-        touching = np.where(on_ball[:, 0], robots[:, 1], np.where(on_ball[:, 1], robots[:, 0], -1))
-        touching = touching[touching >= 0]
-        if touching.size:
-            self.last_ball_touch = BallTouch(int(touching[-1]), time_s)
-        between = (robots[:, 0] >= 0) & (robots[:, 1] >= 0) & (robots[:, 0] != robots[:, 1])
-        if between.any():
-            for a, b in robots[between]:
-                self._pairs.add((int(min(a, b)), int(max(a, b))))
+        # a handful of contacts per step: plain Python on the geom pairs costs a tenth of NumPy's
+        # per-call overhead, and this runs after every 2 ms physics step
+        robot_of, ball = self.robot_of, self._ball
+        touch = -1
+        for g1, g2 in data.contact.geom.tolist():
+            r1, r2 = robot_of[g1], robot_of[g2]
+            if g1 == ball:
+                touch = r2 if r2 >= 0 else touch
+            elif g2 == ball:
+                touch = r1 if r1 >= 0 else touch
+            elif r1 >= 0 and r2 >= 0 and r1 != r2:
+                self._pairs.add((min(r1, r2), max(r1, r2)))
+        if touch >= 0:
+            self.last_ball_touch = BallTouch(touch, time_s)

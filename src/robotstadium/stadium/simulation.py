@@ -242,11 +242,12 @@ class Simulation:
                 self.outbox.extend((r, b) for b in c.send)
         desired = np.stack([c.joint_targets_rad for c in commands])
         stiffness = np.stack([c.stiffness for c in commands])
-        # all robots checked at once; the robot and the value are named only when one is bad
-        if not (np.all(desired >= _LOWER_OK) and np.all(desired <= _UPPER_OK)):  # NaN fails both
+        # all robots checked at once; the robot and the value are named only when one is bad (the
+        # array methods, not np.all / np.clip: their wrappers cost more than the work on 21 joints)
+        if not ((desired >= _LOWER_OK).all() and (desired <= _UPPER_OK).all()):  # NaN fails both
             for r in range(self.robot_count):
                 self._check_targets(r, desired[r])
-        if not (np.all(stiffness >= 0.0) and np.all(stiffness <= 1.0)):
+        if not ((stiffness >= 0.0).all() and (stiffness <= 1.0).all()):
             r = int(np.flatnonzero(~((stiffness >= 0.0) & (stiffness <= 1.0)).all(axis=1))[0])
             raise ValueError(f"robot {r}: stiffness must be {nao.JOINT_COUNT} values in [0, 1]")
         if not np.array_equal(stiffness, self._stiffness):
@@ -257,7 +258,7 @@ class Simulation:
         max_delta = nao.JOINT_MAX_SPEED_RADPS * dt
         # the servo boards move their set-point no faster than the motor's speed limit
         gap = desired - self._ctrl_target
-        if not self._pushes and np.all(np.abs(gap) <= max_delta):
+        if not self._pushes and (np.abs(gap) <= max_delta).all():
             self._ctrl_target = desired.copy()  # reached within the first substep: one call for all
             d.ctrl[self._act] = self._ctrl_target
             steady = True
@@ -266,7 +267,7 @@ class Simulation:
         self.contacts.begin_tick()
         for k in range(self.substeps):
             if not steady:
-                self._ctrl_target += np.clip(desired - self._ctrl_target, -max_delta, max_delta)
+                self._ctrl_target += np.minimum(np.maximum(desired - self._ctrl_target, -max_delta), max_delta)
                 d.ctrl[self._act] = self._ctrl_target
                 self._apply_pushes(dt)
             mujoco.mj_step(m, d)
@@ -278,7 +279,7 @@ class Simulation:
 
     def _check_stable(self) -> None:
         n = int(self.data.warning[mujoco.mjtWarning.mjWARN_BADQACC].number)
-        if n != self._warnings or not np.all(np.isfinite(self.data.qpos)):
+        if n != self._warnings or not np.isfinite(self.data.qpos).all():
             self._warnings = n
             raise PhysicsError(f"physics became unstable at t = {self.time_s:.3f} s (NaN or bad acceleration)")
 

@@ -88,17 +88,16 @@ def read_truth(sim: "Simulation") -> WorldTruth:
 
 
 def _bodies_on_ground(sim: "Simulation") -> set[int]:
-    """Robots with a non-sole geom in contact with the carpet."""
-    m, d = sim.model, sim.data
-    carpet = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_GEOM, "green_carpet")
+    """Robots with a non-sole geom in contact with the carpet (the referee reads this every tick:
+    the geom pairs as one list, the robots of the geoms from the contact watch's table)."""
+    carpet = mujoco.mj_name2id(sim.model, mujoco.mjtObj.mjOBJ_GEOM, "green_carpet")
+    if sim.data.ncon == 0:
+        return set()
     soles = set(sim._foot_geoms)
+    robot_of = sim.contacts.robot_of
     out = set()
-    for k in range(d.ncon):
-        c = d.contact[k]
-        g = c.geom2 if c.geom1 == carpet else c.geom1 if c.geom2 == carpet else -1
-        if g < 0 or g in soles:
-            continue
-        name = mujoco.mj_id2name(m, mujoco.mjtObj.mjOBJ_GEOM, g) or ""
-        if name.startswith("r") and name[1:2].isdigit():
-            out.add(int(name[1: name.index("_")]))
+    for g1, g2 in sim.data.contact.geom.tolist():
+        g = g2 if g1 == carpet else g1 if g2 == carpet else -1
+        if g >= 0 and g not in soles and robot_of[g] >= 0:
+            out.add(robot_of[g])
     return out
