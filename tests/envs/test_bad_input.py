@@ -59,6 +59,9 @@ def test_clip_actions_clips_instead(env):
 
 def test_step_after_the_end_raises_reset_needed():
     env = gym.make("robotstadium/NaoSoccer-v0", time_limit_s=0.2)
+    for unwrapped in (env, env.unwrapped):  # gymnasium's order check and the environment's own
+        with pytest.raises(ResetNeeded):
+            unwrapped.step(_action())
     env.reset(seed=0)
     env.step(_action())
     *_, terminated, truncated, info = env.step(_action())

@@ -2,6 +2,7 @@
 
 import numpy as np
 import pytest
+from gymnasium.error import ResetNeeded
 from pettingzoo.test import parallel_api_test
 
 from robotstadium.envs import match_parallel_env
@@ -51,6 +52,8 @@ def test_bad_input_names_itself():
     with pytest.raises(TypeError, match="'speed'"):
         match_parallel_env(speed=2)
     env = match_parallel_env(players_per_team=1, referee=QUICK)
+    with pytest.raises(ResetNeeded):
+        env.step({"cyan_1": _stand()})
     env.reset(seed=0)
     with pytest.raises(ValueError, match="unknown or finished agent 'cyan_9'"):
         env.step({"cyan_9": _stand()})
@@ -58,3 +61,21 @@ def test_bad_input_names_itself():
     bad["kick"] = 9
     with pytest.raises(ValueError, match=r"magenta_1: action\['kick'\] = 9"):
         env.step({"cyan_1": _stand(), "magenta_1": bad})
+
+
+def test_out_of_space_actions_are_clipped_on_request_and_a_finished_match_needs_a_reset():
+    env = match_parallel_env(players_per_team=1, half_s=1.0, referee=QUICK, clip_actions=True)
+    env.reset(seed=0)
+    wild = {"walk": np.array([3.0, 0.0, -2.0], np.float32), "head": np.array([0.0, 5.0], np.float32), "camera": 4,
+            "kick": 0}
+    obs, *_ = env.step({"cyan_1": wild, "magenta_1": _stand()})
+    assert int(obs["cyan_1"]["camera_id"]) == 1  # camera 4 clipped to the last one, the bottom camera
+    for _ in range(200):  # two 1 s halves of the quick referee
+        if not env.agents:
+            break
+        *_, terms, _, infos = env.step({a: _stand() for a in env.agents})
+    assert not env.agents and all(terms.values()) and infos["cyan_1"]["state"] == "FINISHED"
+    with pytest.raises(ResetNeeded):
+        env.step({"cyan_1": _stand()})
+    obs, _ = env.reset(seed=0)
+    assert set(obs) == {"cyan_1", "magenta_1"}

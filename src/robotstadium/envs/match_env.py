@@ -23,6 +23,7 @@ from typing import Any
 
 import numpy as np
 from gymnasium import spaces
+from gymnasium.error import ResetNeeded
 from pettingzoo import ParallelEnv
 
 from robotstadium import team_setup
@@ -113,7 +114,7 @@ class MatchParallelEnv(ParallelEnv):
 
     def step(self, actions: dict[str, Any]):
         if not self.agents:
-            raise RuntimeError("the match is over: call reset()")
+            raise ResetNeeded("Cannot call step() before reset() or after the match finished: call reset() first")
         for agent in actions:
             if agent not in self.agents:
                 raise ValueError(f"action for unknown or finished agent {agent!r} (agents: {', '.join(self.agents)})")
