@@ -20,9 +20,23 @@ def test_speed_and_one_fsm_episode_as_json(runner):
     assert res.exit_code == 0, res.output
     figures = json.loads(res.stdout.strip().splitlines()[-1])
     assert figures["nao_soccer_steps_per_s"] > 0 and figures["nao_soccer_sim_rtf"] > 0
-    assert figures["joints_steps_per_s"] > 0
+    assert figures["joints_steps_per_s"] > 0 and figures["joints_steps_per_s_cpu"] > 0
     assert figures["fsm_policy_episodes"] == 1 and figures["fsm_policy_goal_rate"] in (0.0, 1.0)
     assert "vector_speedup_2" not in figures  # only the sections asked for
+
+
+def test_the_cpu_time_of_other_processes_is_read_from_proc():
+    import os
+    import time
+
+    from robotstadium.envs.bench import _processes_cpu_s
+
+    start = time.process_time()
+    while time.process_time() - start < 0.3:  # burn 0.3 s of CPU
+        pass
+    mine = _processes_cpu_s([os.getpid()])
+    assert mine is not None and mine >= 0.25  # the clock ticks of this process, seen as another's
+    assert _processes_cpu_s([2**22 + 12345]) is None  # no such process
 
 
 @pytest.mark.parametrize("args, words", [

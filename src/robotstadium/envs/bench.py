@@ -5,7 +5,12 @@
   process; rtf is simulated seconds per wall second, rtf_cpu per CPU second of the process;
 - vector_speedup_2: gymnasium's AsyncVectorEnv with 2 environments (one process each), steps of
   both per second against one environment's steps per second, in alternating rounds (median);
+  on a shared machine two processes get a larger share of the cores than one, which inflates it.
+  vector_speedup_2_cpu: 2 x (CPU s per step of one environment) / (CPU s per step of each of the
+  vector's, its two workers and the main process together, from /proc): what two idle cores give
+  at most (None where /proc is missing);
 - joints_steps_per_s: NaoSoccerJoints-v0 at 50 Hz, the stand pose with noise, camera on;
+  joints_steps_per_s_cpu per CPU second of the process;
 - fsm_policy_goal_rate over fsm_policy_episodes seeded episodes (random start from the seed,
   the 180 s limit), FsmPolicy playing; played by `jobs` processes, a deterministic split.
 """
@@ -72,6 +77,19 @@ def soccer_speed(steps: int, seed: int) -> dict:
             "nao_soccer_sim_rtf_cpu": round(sim_s / cpu, 2)}
 
 
+def _processes_cpu_s(pids: list[int]) -> float | None:
+    """User + system CPU seconds of other processes so far (Linux /proc; None elsewhere)."""
+    total = 0.0
+    for pid in pids:
+        try:
+            with open(f"/proc/{pid}/stat") as f:
+                fields = f.read().rsplit(")", 1)[1].split()  # after the command's name, which may hold spaces
+        except OSError:
+            return None
+        total += (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")  # utime, stime
+    return total
+
+
 def vector_speedup(steps: int, seed: int, rounds: int = 3) -> dict:
     """Rounds of one environment and of the AsyncVectorEnv, alternately: on a shared machine the
     load drifts within minutes, and the median of the rounds' ratios is fairer than one long pair."""
@@ -83,26 +101,32 @@ def vector_speedup(steps: int, seed: int, rounds: int = 3) -> dict:
     per_round = max(10, steps // rounds)
     actions = walking_actions(seed, per_round * rounds + 1)
     batch = [{k: np.stack([a[k]] * 2) for k in a} for a in actions]
-    ratios, vector_rates = [], []
+    ratios, vector_rates, cpu_ratios = [], [], []
     try:
         envs.reset(seed=seed)
         envs.step(batch[0])
         single.step(actions[0])
+        workers = [p.pid for p in envs.processes]
         for k in range(rounds):
             chunk = slice(1 + k * per_round, 1 + (k + 1) * per_round)
-            wall_single, _, _ = _run_single(single, actions[chunk], seed)
-            t0 = time.perf_counter()
+            wall_single, cpu_single, _ = _run_single(single, actions[chunk], seed)
+            t0, cpu0, workers0 = time.perf_counter(), time.process_time(), _processes_cpu_s(workers)
             for action in batch[chunk]:
                 envs.step(action)
             vector_rate = 2 * per_round / (time.perf_counter() - t0)
+            workers1 = _processes_cpu_s(workers)
             vector_rates.append(vector_rate)
             ratios.append(vector_rate / (per_round / wall_single))
+            if workers0 is not None and workers1 is not None:
+                cpu_vector = workers1 - workers0 + time.process_time() - cpu0
+                cpu_ratios.append(2 * cpu_single / max(cpu_vector, 1e-9))
     finally:
         envs.close()
         single.close()
     return {"vector_2_steps_per_s": round(statistics.median(vector_rates), 2),
             "vector_speedup_2": round(statistics.median(ratios), 3),
-            "vector_speedup_2_rounds": [round(r, 3) for r in ratios]}
+            "vector_speedup_2_rounds": [round(r, 3) for r in ratios],
+            "vector_speedup_2_cpu": round(statistics.median(cpu_ratios), 3) if len(cpu_ratios) == rounds else None}
 
 
 def joints_speed(steps: int, seed: int) -> dict:
@@ -114,14 +138,14 @@ def joints_speed(steps: int, seed: int) -> dict:
     actions = [np.clip(STAND_ACTION + rng.normal(0, 0.02, STAND_ACTION.shape), -1, 1).astype(np.float32)
                for _ in range(steps)]
     env.step(actions[0])
-    t0 = time.perf_counter()
+    t0, cpu0 = time.perf_counter(), time.process_time()
     for action in actions:
         *_, terminated, truncated, _ = env.step(action)
         if terminated or truncated:
             env.reset(seed=seed)
-    wall = time.perf_counter() - t0
+    wall, cpu = time.perf_counter() - t0, time.process_time() - cpu0
     env.close()
-    return {"joints_steps_per_s": round(steps / wall, 2)}
+    return {"joints_steps_per_s": round(steps / wall, 2), "joints_steps_per_s_cpu": round(steps / cpu, 2)}
 
 
 def _fsm_episodes(seeds: list[int]) -> list[dict]:
