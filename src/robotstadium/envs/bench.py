@@ -5,10 +5,10 @@
   process; rtf is simulated seconds per wall second, rtf_cpu per CPU second of the process;
 - vector_speedup_2: gymnasium's AsyncVectorEnv with 2 environments (one process each), steps of
   both per second against one environment's steps per second, in alternating rounds (median);
-  on a shared machine two processes get a larger share of the cores than one, which inflates it.
-  vector_speedup_2_cpu: 2 x (CPU s per step of one environment) / (CPU s per step of each of the
-  vector's, its two workers and the main process together, from /proc): what two idle cores give
-  at most (None where /proc is missing);
+  on a shared machine the share of the cores and the wake-up after each pipe message move it
+  either way. vector_speedup_2_cpu: 2 x (CPU s per environment step of one environment) / (CPU s
+  per environment step of the vector's, its two workers and the main process together, from
+  /proc): what two idle cores give at most (None where /proc is missing);
 - joints_steps_per_s: NaoSoccerJoints-v0 at 50 Hz, the stand pose with noise, camera on;
   joints_steps_per_s_cpu per CPU second of the process;
 - fsm_policy_goal_rate over fsm_policy_episodes seeded episodes (random start from the seed,
@@ -119,7 +119,8 @@ def vector_speedup(steps: int, seed: int, rounds: int = 3) -> dict:
             ratios.append(vector_rate / (per_round / wall_single))
             if workers0 is not None and workers1 is not None:
                 cpu_vector = workers1 - workers0 + time.process_time() - cpu0
-                cpu_ratios.append(2 * cpu_single / max(cpu_vector, 1e-9))
+                # per environment step: cpu_single / per_round against cpu_vector / (2 per_round)
+                cpu_ratios.append(2 * (2 * cpu_single) / max(cpu_vector, 1e-9))
     finally:
         envs.close()
         single.close()
