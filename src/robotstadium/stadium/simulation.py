@@ -240,8 +240,8 @@ class Simulation:
                     raise ValueError(f"robot {r}: unknown camera {cam!r}")
             if c.send:
                 self.outbox.extend((r, b) for b in c.send)
-        desired = np.stack([c.joint_targets_rad for c in commands])
-        stiffness = np.stack([c.stiffness for c in commands])
+        desired = np.array([c.joint_targets_rad for c in commands])  # shapes checked above: np.stack's work
+        stiffness = np.array([c.stiffness for c in commands])
         # all robots checked at once; the robot and the value are named only when one is bad (the
         # array methods, not np.all / np.clip: their wrappers cost more than the work on 21 joints)
         if not ((desired >= _LOWER_OK).all() and (desired <= _UPPER_OK).all()):  # NaN fails both
@@ -250,7 +250,7 @@ class Simulation:
         if not ((stiffness >= 0.0).all() and (stiffness <= 1.0).all()):
             r = int(np.flatnonzero(~((stiffness >= 0.0) & (stiffness <= 1.0)).all(axis=1))[0])
             raise ValueError(f"robot {r}: stiffness must be {nao.JOINT_COUNT} values in [0, 1]")
-        if not np.array_equal(stiffness, self._stiffness):
+        if not (stiffness == self._stiffness).all():
             self._stiffness = stiffness
             self._set_gains(stiffness)
         m, d = self.model, self.data
@@ -289,11 +289,11 @@ class Simulation:
         sd = self.data.sensordata
         n = self.robot_count
         q_all = sd[self._s_joint]
-        acc_all = np.clip(sd[self._s_acc_idx] + self.rng.normal(0, self.config.accelerometer_noise_mps2, (n, 3)),
-                          -nao.ACCELEROMETER_RANGE_MPS2, nao.ACCELEROMETER_RANGE_MPS2)
-        gyro_all = np.clip(sd[self._s_gyro_idx] + self.rng.normal(0, self.config.gyro_noise_radps, (n, 3)),
-                           -nao.GYRO_RANGE_RADPS, nao.GYRO_RANGE_RADPS)
-        fsr_all = np.clip(sd[self._s_fsr], 0.0, nao.FSR_MAX_N)
+        acc_all = (sd[self._s_acc_idx] + self.rng.normal(0, self.config.accelerometer_noise_mps2, (n, 3))).clip(
+            -nao.ACCELEROMETER_RANGE_MPS2, nao.ACCELEROMETER_RANGE_MPS2)
+        gyro_all = (sd[self._s_gyro_idx] + self.rng.normal(0, self.config.gyro_noise_radps, (n, 3))).clip(
+            -nao.GYRO_RANGE_RADPS, nao.GYRO_RANGE_RADPS)
+        fsr_all = sd[self._s_fsr].clip(0.0, nao.FSR_MAX_N)
         quats = sd[self._s_quat_idx].tolist()
         frames = []
         for r in range(n):
