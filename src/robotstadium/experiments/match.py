@@ -1,9 +1,10 @@
 """A refereed match: two teams of three (goalkeeper + two field players), cyan against magenta.
 
 The match owns the stadium, the referee and the network: GameController packets reach every robot
-through `Simulation.deliver`; what a robot sends (return packets, team messages) is routed here:
-team messages to its teammates, return packets to the referee. Results are written as they come:
-events.jsonl (every referee decision), score.json, video.mp4.
+through `Simulation.deliver`; what a robot sends (return packets, team messages) is routed by the
+match's task (match_task.py), which the stadium's loop (stadium_loop.py, the episode's too) runs
+after each step. Results are written as they come: events.jsonl (every referee decision),
+score.json, video.mp4.
 """
 
 from __future__ import annotations
@@ -21,14 +22,13 @@ from robotstadium import team_setup
 from robotstadium.experiments.match_settings import MATCH_DEFAULTS
 from robotstadium.experiments.referee import Referee, RefereeConfig
 from robotstadium.faults import NO_FAULTS, FaultInjector, FaultsConfig
-from robotstadium.gamecontroller.constants import RETURN_HEADER, GameState
 from robotstadium.gamecontroller.sender import MatchSetup
-from robotstadium.gamecontroller.relay import RELAY_HEADER
-from robotstadium.gamecontroller.team_message import TEAM_MESSAGE_HEADER
 from robotstadium.experiments.brains import BrainPool
-from robotstadium.experiments.external_gc import ExternalGameController, ExternalGcConfig, GameControllerLost
-from robotstadium.experiments.match_metrics import FallCounter, GameStateTrace, LocalizationErrors, state_probe
+from robotstadium.experiments.external_gc import ExternalGameController, ExternalGcConfig
+from robotstadium.experiments.match_metrics import GameStateTrace, state_probe
+from robotstadium.experiments.match_task import MatchTask, write_score
 from robotstadium.experiments.match_watch import MatchWatch, WatchConfig
+from robotstadium.experiments.stadium_loop import TickTimes, play
 from robotstadium.outputs import partial_name, write_json, write_text
 from robotstadium.replay.minds import MindProbe
 from robotstadium.stadium.simulation import Placement, Simulation, StadiumConfig
@@ -68,35 +68,6 @@ def start_placements(players_per_team: int) -> list[Placement]:
     team 0 attacks +x in the first half (SPEC section 1)."""
     return [Placement(*team_setup.start_spot(players_per_team, k + 1, attack_positive_x=team == 0))
             for team in (0, 1) for k in range(players_per_team)]
-
-
-def route_datagrams(sim: Simulation, referee: Referee, players_per_team: int, counters: dict,
-                    forward_return: Callable[[bytes], None] | None = None,
-                    localization: LocalizationErrors | None = None) -> None:
-    for robot, data in sim.take_sent():
-        head = data[:4]
-        if head == RELAY_HEADER:  # a GameController packet a robot forwards to its teammates
-            team = robot // players_per_team
-            for mate in range(team * players_per_team, (team + 1) * players_per_team):
-                if mate != robot:
-                    sim.deliver(mate, data)
-            counters["relayed_packets"] += 1
-        elif head == TEAM_MESSAGE_HEADER:
-            if localization is not None:
-                localization.message(sim, referee, robot, data)
-            team = robot // players_per_team
-            for mate in range(team * players_per_team, (team + 1) * players_per_team):
-                if mate != robot:
-                    sim.deliver(mate, data)
-            counters["team_messages"] += 1
-            counters["team_bytes"] += len(data)
-        elif head == RETURN_HEADER:
-            referee.receive_return(robot, data)
-            if forward_return is not None:
-                forward_return(data)
-            counters["returns"] += 1
-        else:
-            counters["dropped"] += 1
 
 
 def make_team_player(config) -> "object":
@@ -159,55 +130,14 @@ def run_match(cfg: MatchConfig, on_tick: Callable[[float, list[int]], None] | No
     brains = BrainPool(build_guarded, descriptions, cfg.brain_processes,
                        probe=state_probe(cfg.trace_game_states, MindProbe() if watch.wants_minds else None))
     states = GameStateTrace(n) if cfg.trace_game_states else None
-    counters = {"team_messages": 0, "team_bytes": 0, "returns": 0, "dropped": 0, "relayed_packets": 0}
-    #: wall time by part of the tick: the robots' software, the stadium (physics and cameras),
-    #: the referee with the logs and the video
-    spent = {"players": 0.0, "stadium": 0.0, "referee_and_logs": 0.0}
-    falls = FallCounter(n)
-    localization = LocalizationErrors()
-    written_events = 0
+    task = MatchTask(referee, cfg.players_per_team, brains, watch, gc, events_file, out, states, wall0)
+    spent = TickTimes()
     completed = False
-    interrupted = None
     try:
-        while not referee.finished:
-            t0 = time.perf_counter()
-            commands = brains.step(frames)
-            t1 = time.perf_counter()
-            frames = faults.frames(sim.step(commands))
-            t2 = time.perf_counter()
-            referee.tick(sim)
-            route_datagrams(sim, referee, cfg.players_per_team, counters, gc.forward_return if gc else None,
-                            localization)
-            if gc is not None:
-                try:
-                    gc.pump(sim, referee)
-                except GameControllerLost as exc:
-                    interrupted = f"{exc} (at {sim.time_s:.1f} s simulated)"
-                    referee._event(sim.time_s, "interrupted", why=str(exc))
-                    break
-                ahead_s = sim.time_s - (time.perf_counter() - wall0)
-                if ahead_s > 0.02:
-                    time.sleep(ahead_s)  # never faster than the GameController's wall clock
-            falls.update(sim, referee)
-            if events_file:
-                for e in referee.events[written_events:]:
-                    events_file.write(json.dumps(e.to_json()) + "\n")
-                    if e.kind in ("goal", "finished"):
-                        _write_score(out, referee, sim, wall0)
-            written_events = len(referee.events)
-            minds = brains.minds
-            if states is not None:
-                states.update(sim.time_s, GameState(referee.state).name, [s for _, s in minds])
-                minds = [m for m, _ in minds]
-            watch.tick(sim, referee, frames, minds)
-            spent["players"] += t1 - t0
-            spent["stadium"] += t2 - t1
-            spent["referee_and_logs"] += time.perf_counter() - t2
-            if on_tick:
-                on_tick(sim.time_s, referee.score)
-        completed = interrupted is None
+        play(sim, frames, brains, task, faults, (lambda t: on_tick(t, referee.score)) if on_tick else None, spent)
+        completed = task.interrupted is None
     except KeyboardInterrupt:  # Ctrl-C or a kill: the summary says so, what was written stays
-        interrupted = f"interrupted by Ctrl-C or a kill (at {sim.time_s:.1f} s simulated)"
+        task.interrupted = f"interrupted by Ctrl-C or a kill (at {sim.time_s:.1f} s simulated)"
         raise
     finally:
         player_errors = _errors(brains)
@@ -215,18 +145,17 @@ def run_match(cfg: MatchConfig, on_tick: Callable[[float, list[int]], None] | No
         watch.close()
         if gc is not None:
             gc.close()
-        if events_file:  # what the loop did not write yet (an interruption's event)
-            for e in referee.events[written_events:]:
-                events_file.write(json.dumps(e.to_json()) + "\n")
+        task.flush_events()
         if events_file:
             events_file.close()
             os.replace(events_file.name, out / "events.jsonl")
-        summary = _summary(referee, sim, wall0, n, completed, counters)
+        interrupted, falls = task.interrupted, task.falls
+        summary = _summary(referee, sim, wall0, n, completed, task.counters)
         summary["falls_by_state"] = dict(falls.by_state)
         summary["falls"] = falls.falls
         robot_minutes = n * sim.time_s / 60.0
         summary["falls_per_robot_minute"] = round(len(falls.falls) / robot_minutes, 3) if robot_minutes > 0 else None
-        summary.update(localization.summary())
+        summary.update(task.localization.summary())
         summary["collisions"] = referee.pushing.collisions
         summary["pushing_fouls"] = len(referee.pushing.fouls)
         summary["own_goals"] = sum(1 for g in referee.goals if g["own_goal"])
@@ -238,7 +167,8 @@ def run_match(cfg: MatchConfig, on_tick: Callable[[float, list[int]], None] | No
         summary["outcome"] = "completed" if summary["completed"] else "interrupted" if interrupted else "stopped"
         summary["teams"] = list(cfg.teams)
         summary["gamecontroller"] = gc.summary() if gc is not None else {"mode": "builtin"}
-        summary["wall_time_by_part_s"] = {k: round(v, 1) for k, v in spent.items()}
+        summary["wall_time_by_part_s"] = {k: round(v, 1) for k, v in (
+            ("players", spent.players_s), ("stadium", spent.stadium_s), ("referee_and_logs", spent.task_s))}
         if cfg.faults.active:
             summary["faults"] = faults.summary()
         if states is not None:
@@ -253,7 +183,7 @@ def run_match(cfg: MatchConfig, on_tick: Callable[[float, list[int]], None] | No
         summary["rtf_cpu"] = round(sim.time_s / summary["cpu_time_s"], 3) if summary["cpu_time_s"] > 0 else None
         if out:
             write_json(out / "summary.json", summary)
-            _write_score(out, referee, sim, wall0)
+            write_score(out, referee, sim)
     return summary
 
 
@@ -262,10 +192,6 @@ def _errors(brains: BrainPool) -> list:
         return brains.errors()
     except (RuntimeError, OSError):  # a worker that died has no errors to tell
         return []
-
-
-def _write_score(out: Path, referee: Referee, sim, wall0: float) -> None:
-    write_json(out / "score.json", {"score": referee.score, "goals": referee.goals, "sim_time_s": round(sim.time_s, 2)})
 
 
 def _summary(referee: Referee, sim, wall0: float, n: int, completed: bool, counters: dict) -> dict:
