@@ -88,3 +88,38 @@ def test_e2_triangulates_in_one_place():
     b = make_triangulator(DEFAULT_FIELD)(tuple(posts), "yellow", Odometry())
     assert a == b and a is not None
     assert math.hypot(a.x_m - 1.0, a.y_m - 0.5) < 0.1
+
+
+def test_kick_off_spots_follow_the_field():
+    from robotstadium.behavior.game_state import GameStateLayerConfig, kick_off_positions
+
+    default, big = kick_off_positions(), kick_off_positions(FieldConfig(length_m=9.0, width_m=6.0,
+                                                                        centre_circle_diameter_m=1.5))
+    assert GameStateLayerConfig().kick_off_positions == default
+    assert default.goalkeeper == (-2.75, 0.0, 0.0) and big.goalkeeper == (-4.25, 0.0, 0.0)
+    assert default.striker_their_kick_off[0] == -0.9 and big.striker_their_kick_off[0] == -1.05  # outside the circle
+    assert big.striker_own_kick_off == default.striker_own_kick_off  # behind the ball, whatever the field
+    for spots, circle_m in ((default, 0.6), (big, 0.75)):
+        assert spots.supporter_own_kick_off[0] < -circle_m and spots.supporter_their_kick_off[0] < -circle_m
+
+
+def test_the_team_player_and_the_referee_take_their_spots_from_the_field():
+    from robotstadium.behavior.game_state import kick_off_positions
+    from robotstadium.experiments.match import start_placements
+    from robotstadium.experiments.referee import Referee, RefereeConfig
+    from robotstadium.team_player import KICK_OFF_LAYOUT, TeamPlayer, TeamPlayerConfig
+    from robotstadium.team_setup import reentry_point, touch_line_spots
+
+    big = FieldConfig(length_m=9.0, width_m=6.0)
+    player = TeamPlayer(TeamPlayerConfig(team_number=5, player_number=2, team_index=0), field=big)
+    assert player.layer.config.kick_off_positions == kick_off_positions(big, KICK_OFF_LAYOUT)
+    assert player.layer.config.reentry_pose == reentry_point(2, touch_line_spots(big))
+    assert all(abs(p.y_m) == pytest.approx(3.0 - 0.15) for p in start_placements(3, big))
+
+    class Hand:  # the referee's hand, as the stadium takes it
+        def place_robot(self, r, placement):
+            self.placed = (r, placement)
+
+    hand = Hand()
+    Referee(RefereeConfig(field=big))._sideline(hand, 1)
+    assert hand.placed[1].y_m == pytest.approx(-(3.0 + 0.15))

@@ -25,7 +25,7 @@ from robotstadium.behavior.walk_control import WalkControlConfig, walk_velocitie
 from robotstadium.field import DEFAULT_FIELD, FieldConfig
 from robotstadium.gamecontroller import relay
 from robotstadium.gamecontroller.constants import ReturnMessage
-from robotstadium.gamecontroller.game_state_layer import GameStateBehavior, GameStateLayerConfig, KickOffPositions
+from robotstadium.behavior.game_state import GameStateBehavior, GameStateLayerConfig, KickOffLayout, kick_off_positions
 from robotstadium.gamecontroller.team_message import RoleIntent, TeamMessage, TeamMessageReceiver, encode_team_message
 from robotstadium.gamecontroller.tracker import GameStateTracker, TrackerConfig
 from robotstadium.motion.get_up import motion_for
@@ -41,7 +41,7 @@ from robotstadium.team_roles import (
 from robotstadium import team_setup
 
 #: the supporter's own kick-off spot on the side it walks in from, so READY's walk is short
-KICK_OFF_SPOTS = KickOffPositions(supporter_own_kick_off=(-1.0, -0.9, 0.0))
+KICK_OFF_LAYOUT = KickOffLayout(supporter_own_m=(0.4, -0.9))
 
 
 def get_up_available() -> bool:
@@ -59,7 +59,7 @@ class TeamPlayerConfig:
     start_pose: tuple[float, float, float] | None = None  # field frame, known at set-up
     roles: RoleConfig = field(default_factory=RoleConfig)
     walk: WalkControlConfig = CAUTIOUS_WALK
-    kick_off_positions: KickOffPositions = KICK_OFF_SPOTS
+    kick_off_layout: KickOffLayout = KICK_OFF_LAYOUT  # the spots themselves come from the field
     arrive_m: float = 0.12  # nearer than this (and heading within arrive_rad): stand
     arrive_rad: float = 0.25
     leave_m: float = 0.30  # a standing robot walks again only beyond this (no dithering)
@@ -102,10 +102,11 @@ class TeamPlayer(Player):
         super().__init__(PlayerConfig(attack="yellow" if config.team_index == 0 else "blue", settings=settings),
                          field=field)
         c = config
-        reentry = team_setup.reentry_point(c.player_number)
+        self.touch_line_spots = team_setup.touch_line_spots(self.field)
+        reentry = team_setup.reentry_point(c.player_number, self.touch_line_spots)
         self.layer = GameStateBehavior(GameStateLayerConfig(
             role=c.kick_off_role, attack_positive_x_in_first_half=c.team_index == 0,
-            kick_off_positions=c.kick_off_positions, reentry_pose=reentry))
+            kick_off_positions=kick_off_positions(self.field, c.kick_off_layout), reentry_pose=reentry))
         self.tracker = GameStateTracker(TrackerConfig(c.team_number, c.player_number))
         self.mates = TeamMessageReceiver(c.team_number, c.player_number, range(1, c.players_per_team + 1))
         self.role = "goalkeeper" if self.is_goalkeeper else ("striker" if c.kick_off_role == "striker" else "supporter")
@@ -202,7 +203,7 @@ class TeamPlayer(Player):
         self._last_action = decision.action
         if decision.action == "stand_still":
             spot = team_setup.removal_spot(self.team_config.players_per_team, self.team_config.player_number,
-                                           decision.attack_positive_x)
+                                           decision.attack_positive_x, self.touch_line_spots)
             self._put_at(spot)
             return self._mine(self._stand(head=HeadRequest("fixed")))
         if decision.action == "stop":

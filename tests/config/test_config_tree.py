@@ -122,10 +122,3 @@ def test_the_kick_spots_have_one_home_in_motion_kicks():
     assert c.behavior.goalkeeper.common.kicks.forward.ball_x_m == 0.16
     data = tomllib.loads(to_toml(c))
     assert "kicks" not in data["behavior"]["field_player"] and data["motion"]["kicks"]["forward"]["ball_x_m"] == 0.16
-
-
-def test_a_match_refuses_a_field_it_cannot_build(tmp_path):
-    code = "from robotstadium.cli import main; main()"
-    result = subprocess.run([sys.executable, "-c", code, "match", "--set", "field.width_m=5", "--no-video",
-                             "--out", str(tmp_path)], cwd=REPO, capture_output=True, text=True, timeout=300)
-    assert result.returncode == 2 and "field:" in result.stderr and "Traceback" not in result.stderr

@@ -57,3 +57,30 @@ def test_bad_match_configuration_is_refused():
         run_match(MatchConfig(half_s=0.5))
     with pytest.raises(ValueError):
         run_match(MatchConfig(half_s=10.0, players_per_team=4))
+
+
+def test_a_match_is_played_on_the_field_its_referee_judges(monkeypatch, tmp_path):
+    from robotstadium.experiments import match
+    from robotstadium.field import FieldConfig
+
+    built = []
+
+    class Recorded(match.Simulation):
+        def __init__(self, config):
+            super().__init__(config)
+            built.append(self)
+
+        def reset(self, seed, placements=None, **kw):
+            self.placements = placements
+            return super().reset(seed, placements, **kw)
+
+    monkeypatch.setattr(match, "Simulation", Recorded)
+    big = FieldConfig(length_m=7.0, width_m=5.0)
+    referee = RefereeConfig(initial_s=0.3, ready_s=0.5, set_s=0.2, field=big)
+    summary = run_match(MatchConfig(half_s=1.0, seed=1, video=False, out_dir=tmp_path, players_per_team=1,
+                                    referee=referee))
+    assert summary["completed"]
+    sim = built[0]
+    assert sim.config.world.field == big
+    assert [(p.x_m, p.y_m) for p in sim.placements] == [(p.x_m, p.y_m) for p in start_placements(1, big)]
+    assert all(abs(p.y_m) == pytest.approx(2.5 - 0.15) for p in sim.placements)

@@ -21,6 +21,7 @@ from typing import Callable
 from robotstadium import team_setup
 from robotstadium.experiments.match_settings import MATCH_DEFAULTS
 from robotstadium.experiments.referee import Referee, RefereeConfig
+from robotstadium.field import DEFAULT_FIELD, FieldConfig
 from robotstadium.faults import NO_FAULTS, FaultInjector, FaultsConfig
 from robotstadium.gamecontroller.sender import MatchSetup
 from robotstadium.experiments.brains import BrainPool
@@ -32,6 +33,7 @@ from robotstadium.experiments.stadium_loop import TickTimes, play
 from robotstadium.outputs import partial_name, write_json, write_text
 from robotstadium.replay.minds import MindProbe
 from robotstadium.stadium.simulation import Placement, Simulation, StadiumConfig
+from robotstadium.stadium.world import WorldConfig
 
 @dataclass(frozen=True)
 class MatchConfig:
@@ -63,10 +65,11 @@ class MatchConfig:
     trace_game_states: bool = False
 
 
-def start_placements(players_per_team: int) -> list[Placement]:
+def start_placements(players_per_team: int, field: FieldConfig = DEFAULT_FIELD) -> list[Placement]:
     """Robots begin on the touch lines of their own halves, facing the field (as teams walk in);
     team 0 attacks +x in the first half (SPEC section 1)."""
-    return [Placement(*team_setup.start_spot(players_per_team, k + 1, attack_positive_x=team == 0))
+    spots = team_setup.touch_line_spots(field)
+    return [Placement(*team_setup.start_spot(players_per_team, k + 1, attack_positive_x=team == 0, spots=spots))
             for team in (0, 1) for k in range(players_per_team)]
 
 
@@ -77,7 +80,7 @@ def make_team_player(config) -> "object":
     return TeamPlayer(config)
 
 
-def _context(cfg: MatchConfig, setup: MatchSetup, placements: list[Placement], r: int):
+def _context(cfg: MatchConfig, setup: MatchSetup, placements: list[Placement], r: int, pitch: FieldConfig):
     """What robot r's software knows at set-up: team, number, size, where it is put."""
     from robotstadium.player_interface import PlayerContext
 
@@ -85,7 +88,7 @@ def _context(cfg: MatchConfig, setup: MatchSetup, placements: list[Placement], r
     keeper = team_setup.goalkeeper_number(cfg.players_per_team)
     extra = {"settings": cfg.player_settings} if cfg.player_settings is not None else {}
     return PlayerContext(robot_index=r, team_index=team, role="goalkeeper" if number + 1 == keeper else "field_player",
-                         attack="yellow" if team == 0 else "blue", team_number=setup.team_numbers[team],
+                         attack="yellow" if team == 0 else "blue", field=pitch, team_number=setup.team_numbers[team],
                          player_number=number + 1, players_per_team=cfg.players_per_team,
                          start_pose=(placements[r].x_m, placements[r].y_m, placements[r].theta_rad), **extra)
 
@@ -108,8 +111,9 @@ def run_match(cfg: MatchConfig, on_tick: Callable[[float, list[int]], None] | No
         team_numbers = gc.start()  # GameControllerUnavailable before anything is built
     wall0, cpu0 = time.perf_counter(), time.process_time()
     n = 2 * cfg.players_per_team
-    sim = Simulation(StadiumConfig.for_robots(n, camera_fps=cfg.camera_fps))
-    placements = start_placements(cfg.players_per_team)
+    pitch = (cfg.referee or RefereeConfig()).field  # the match is played on the field its referee judges
+    sim = Simulation(StadiumConfig(world=WorldConfig(robot_count=n, field=pitch), camera_fps=cfg.camera_fps))
+    placements = start_placements(cfg.players_per_team, pitch)
     faults = FaultInjector(cfg.faults, cfg.seed, n)
     frames = faults.frames(sim.reset(cfg.seed, placements, ball_xy_m=(0.0, 0.0)))
     faults.weaken(sim)
@@ -119,7 +123,7 @@ def run_match(cfg: MatchConfig, on_tick: Callable[[float, list[int]], None] | No
                              play_clears_penalties=gc is not None)
     referee = Referee(referee_config, setup)
     referee.broadcast = gc is None
-    descriptions = [(cfg.teams[r // cfg.players_per_team], _context(cfg, setup, placements, r)) for r in range(n)]
+    descriptions = [(cfg.teams[r // cfg.players_per_team], _context(cfg, setup, placements, r, pitch)) for r in range(n)]
     out = Path(cfg.out_dir) if cfg.out_dir else None
     events_file = None
     if out:

@@ -68,7 +68,6 @@ def match(
     from robotstadium.experiments.external_gc import ExternalGcConfig, GameControllerUnavailable
     from robotstadium.experiments.match import MatchConfig, run_match
     from robotstadium.experiments.match_watch import WatchConfig
-    from robotstadium.field import DEFAULT_FIELD
     from robotstadium.player_interface import PlayerContext
 
     configuration = effective(config_file, sets, {
@@ -76,15 +75,12 @@ def match(
         "match.camera_fps": camera_fps, "match.brain_processes": brain_processes, "match.team_a": team_a,
         "match.team_b": team_b})
     m = configuration.match
-    if configuration.field != DEFAULT_FIELD:
-        _fail("field: a match is played on the default field only (its kick-off spots and the stadium "
-              "it builds are the default field's); the field section reaches run and eval")
     half_s, players_per_team, brain_processes = m.half_s, m.players_per_team, m.brain_processes
     if brain_processes is None:
         brain_processes = min(2 * players_per_team - 1, max(0, (os.cpu_count() or 1) - 1))
     for option, spec in (("--team-a", m.team_a), ("--team-b", m.team_b)):
         check_player_spec(spec, option, PlayerContext(team_number=1, players_per_team=players_per_team,
-                                                      settings=configuration.player_settings))
+                                                      field=configuration.field, settings=configuration.player_settings))
     video_config = video_config_from(video_size, video_fps)
     check_viewer(viewer)
     prepare_folder(out_dir, overwrite=overwrite)

@@ -36,9 +36,8 @@ def game_view(referee, time_s: float):
     """The GameController's state as the replay and the video show it."""
     from robotstadium.replay.recorder import GameView
 
-    secondary, _team, until = referee.secondary
-    if time_s >= until:
-        secondary = SecondaryState.NORMAL
+    piece = referee.set_piece  # as the referee's packets tell it (Referee.packet)
+    secondary = piece.kind if piece is not None else SecondaryState.NORMAL
     half = "1st" if referee.first_half else "2nd"
     return GameView(f"{half} half {_name(GameState, referee.state)}", _name(SecondaryState, secondary),
                     tuple(referee.score))

@@ -273,7 +273,7 @@ class Referee:
 
         team = self.team_of(r)
         spot = team_setup.removal_spot(self.config.players_per_team, r % self.config.players_per_team + 1,
-                                       self.attacks(team) == "yellow")
+                                       self.attacks(team) == "yellow", team_setup.touch_line_spots(self.config.field))
         sim.place_robot(r, Placement(*spot))
 
     def _release_penalties(self, sim, t: float) -> None:

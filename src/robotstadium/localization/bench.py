@@ -15,6 +15,7 @@ import time
 
 import numpy as np
 
+from robotstadium.geometry import wrap_rad
 from robotstadium.localization.ball_filter import DEFAULT_BALL_FILTER, BallFilter
 from robotstadium.localization.landmarks import sightings_from_percepts
 from robotstadium.localization.oracle import OraclePerceptProvider, head_joint_angles
@@ -65,7 +66,7 @@ def triangulation_figures(samples: int = 200) -> dict:
         truth = (rng.uniform(-2.5, 2.5), rng.uniform(-1.8, 1.8), rng.uniform(-math.pi, math.pi))
         goal_x = 3.05 if rng.random() < 0.5 else -3.05
         yaw = float(np.clip(math.atan2(-truth[1], goal_x - truth[0]) - truth[2], -1.5, 1.5))
-        yaw = (yaw + math.pi) % (2 * math.pi) - math.pi
+        yaw = wrap_rad(yaw)
         if abs(yaw) > 2.0:
             continue
         sightings = sightings_from_percepts(oracle.percepts(0.0, truth, head_joint_angles(yaw, 0.0)))

@@ -11,6 +11,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from robotstadium.geometry import wrap_rad
 from robotstadium import nao
 from robotstadium.localization.oracle import OracleConfig, OraclePerceptProvider, head_joint_angles
 from robotstadium.representations import Odometry
@@ -54,7 +55,7 @@ def walk(seed: int, duration_s: float = 20.0, start=(-1.0, -0.5, 0.3), dt_s: flo
 
 def pose_error(pose, truth) -> tuple[float, float]:
     d = math.hypot(pose.x_m - truth[0], pose.y_m - truth[1])
-    a = abs((pose.theta_rad - truth[2] + math.pi) % (2 * math.pi) - math.pi)
+    a = abs(wrap_rad(pose.theta_rad - truth[2]))
     return d, a
 
 

@@ -15,6 +15,7 @@ from typing import Callable
 
 import numpy as np
 
+from robotstadium.geometry import wrap_rad
 from robotstadium.motion.poses import STAND_POSE_RAD
 from robotstadium.nao import JOINT_INDEX
 from robotstadium.perception import colour_table as ct
@@ -43,7 +44,7 @@ def _look_at(robot, ball: tuple[float, float], rng: np.random.Generator) -> tupl
     """Head angles that put the ball near the image centre (a few degrees off, at random)."""
     dx, dy = ball[0] - robot.x_m, ball[1] - robot.y_m
     yaw = math.atan2(dy, dx) - robot.theta_rad
-    yaw = (yaw + math.pi) % (2 * math.pi) - math.pi
+    yaw = wrap_rad(yaw)
     pitch = math.atan2(0.48, math.hypot(dx, dy))  # about the camera's height over the distance
     return yaw + math.radians(rng.uniform(-15, 15)), pitch + math.radians(rng.uniform(-10, 10))
 

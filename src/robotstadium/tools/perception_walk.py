@@ -13,6 +13,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from robotstadium.geometry import wrap_rad
 from robotstadium.localization.self_locator import SelfLocator
 from robotstadium.perception.colour_table import ColourTable
 from robotstadium.perception.perceptor import Perceptor
@@ -72,6 +73,6 @@ def filter_run(seed: int, table: ColourTable, cfg: WalkRunConfig = WalkRunConfig
         fell = fell or status.fallen != "upright"
     end = sim.truth().robots[0]
     pose = locator.pose
-    dth = (pose.theta_rad - end.theta_rad + math.pi) % (2 * math.pi) - math.pi
+    dth = wrap_rad(pose.theta_rad - end.theta_rad)
     return WalkRunResult(seed, math.hypot(pose.x_m - end.x_m, pose.y_m - end.y_m), math.degrees(abs(dth)), fell,
                          frames, seen, math.hypot(end.x_m - start.x_m, end.y_m - start.y_m))

@@ -5,9 +5,10 @@ INITIAL stand · READY go to the role's kick-off position · SET stand · PLAYIN
 a set piece by its sub-mode: stand, position (ours: take the ball; theirs: keep the distance),
 stand, and play once executed · penalised stand still · unpenalised re-enter from the touch
 line · FINISHED stop.
-It never sees the referee object; the lead wires its decision to the automaton and the motion
-layer. Positions are configured in the *attacking frame* (x towards the goal we attack) and
-returned in the field frame, so the side swap at half time is one sign.
+It never sees the referee object; the team player (team_player.py) wires its decision to the
+role's automaton and the motion layer. Positions are configured in the *attacking frame* (x
+towards the goal we attack) and returned in the field frame, so the side swap at half time is one
+sign; the kick-off spots are derived from the field's lines (`kick_off_positions`).
 """
 
 from __future__ import annotations
@@ -16,6 +17,8 @@ import math
 from dataclasses import dataclass, field
 from typing import Literal
 
+from robotstadium import team_setup
+from robotstadium.field import DEFAULT_FIELD, FieldConfig
 from robotstadium.gamecontroller.constants import GameState, SecondaryState, SetPieceMode, name_of
 from robotstadium.gamecontroller.packets import SET_PIECE_STATES
 from robotstadium.gamecontroller.tracker import TrackedGameState
@@ -36,13 +39,14 @@ class FieldPose:
 
 @dataclass(frozen=True)
 class KickOffPositions:
-    """(x, y, heading) in the attacking frame; field 6 x 4 m, centre circle radius 0.6 m (choice)."""
+    """(x, y, heading) in the attacking frame, one spot per role and kick-off (`kick_off_positions`
+    derives them from the field)."""
 
-    goalkeeper: tuple[float, float, float] = (-2.75, 0.0, 0.0)
-    striker_own_kick_off: tuple[float, float, float] = (-0.2, 0.0, 0.0)  # just behind the ball
-    striker_their_kick_off: tuple[float, float, float] = (-0.9, 0.0, 0.0)  # outside the circle
-    supporter_own_kick_off: tuple[float, float, float] = (-1.0, 0.9, 0.0)
-    supporter_their_kick_off: tuple[float, float, float] = (-1.6, -0.7, 0.0)
+    goalkeeper: tuple[float, float, float]
+    striker_own_kick_off: tuple[float, float, float]
+    striker_their_kick_off: tuple[float, float, float]
+    supporter_own_kick_off: tuple[float, float, float]
+    supporter_their_kick_off: tuple[float, float, float]
 
     def for_role(self, role: Role, own_kick_off: bool) -> tuple[float, float, float]:
         if role == "goalkeeper":
@@ -54,15 +58,47 @@ class KickOffPositions:
 
 
 @dataclass(frozen=True)
+class KickOffLayout:
+    """Where each role stands at a kick-off, measured from the field's lines *(choice)*: all in the
+    own half, the goalkeeper in front of its goal line, the striker just behind the ball at its own
+    kick-off and outside the centre circle at theirs (the rules keep the defenders out of it), the
+    supporter behind the circle."""
+
+    keeper_from_goal_line_m: float = 0.25
+    striker_behind_ball_m: float = 0.2
+    striker_outside_circle_m: float = 0.3
+    #: (behind the centre circle, y) of the supporter at its own and at their kick-off
+    supporter_own_m: tuple[float, float] = (0.4, 0.9)
+    supporter_their_m: tuple[float, float] = (1.0, -0.7)
+
+
+def kick_off_positions(field: FieldConfig = DEFAULT_FIELD, layout: KickOffLayout = KickOffLayout()) -> KickOffPositions:
+    """The kick-off spots on `field` (any size), in the attacking frame, facing the goal attacked."""
+    circle_m = field.centre_circle_diameter_m / 2
+
+    def spot(x_m: float, y_m: float) -> tuple[float, float, float]:
+        return (round(x_m, 3), round(y_m, 3), 0.0)  # a spot is marked to the millimetre
+
+    return KickOffPositions(
+        goalkeeper=spot(-field.half_length_m + layout.keeper_from_goal_line_m, 0.0),
+        striker_own_kick_off=spot(-layout.striker_behind_ball_m, 0.0),
+        striker_their_kick_off=spot(-(circle_m + layout.striker_outside_circle_m), 0.0),
+        supporter_own_kick_off=spot(-(circle_m + layout.supporter_own_m[0]), layout.supporter_own_m[1]),
+        supporter_their_kick_off=spot(-(circle_m + layout.supporter_their_m[0]), layout.supporter_their_m[1]),
+    )
+
+
+@dataclass(frozen=True)
 class GameStateLayerConfig:
     role: Role = "single"
     attack_positive_x_in_first_half: bool = True  # the yellow goal is at +x (SPEC section 1)
-    kick_off_positions: KickOffPositions = field(default_factory=KickOffPositions)
+    kick_off_positions: KickOffPositions = field(default_factory=kick_off_positions)
     #: after the opponents' kick-off the ball is not ours to touch until it is in play (rules: 10 s)
     their_kick_off_wait_s: float = 10.0
-    #: an unpenalised robot walks in from the touch line of its own half (attacking frame, facing in)
-    reentry_pose: tuple[float, float, float] = (-1.0, -2.0, math.pi / 2)
-    #: longest the re-entry is asked for when the lead's behavior does not say it is done
+    #: an unpenalised robot walks in from the touch line of its own half (attacking frame, facing
+    #: in); the team player takes its own from team_setup.reentry_point
+    reentry_pose: tuple[float, float, float] = (-1.0, -DEFAULT_FIELD.half_width_m, math.pi / 2)
+    #: longest the re-entry is asked for when the team player does not say it is done
     reentry_timeout_s: float = 20.0
     #: with no GameController ever heard (the paper's experiment) play at once
     play_without_game_controller: bool = True
@@ -98,10 +134,7 @@ class GameStateBehavior:
         return first if game.first_half else not first  # halves swap sides
 
     def to_field(self, pose: tuple[float, float, float], attack_positive_x: bool) -> FieldPose:
-        x, y, theta = pose
-        if attack_positive_x:
-            return FieldPose(x, y, theta)
-        return FieldPose(-x, -y, math.remainder(theta + math.pi, 2.0 * math.pi))
+        return FieldPose(*team_setup.to_field(pose, attack_positive_x))
 
     def decide(self, game: TrackedGameState, time_s: float) -> GameStateDecision:
         role = self.config.role

@@ -7,7 +7,7 @@ import math
 import pytest
 
 from robotstadium.gamecontroller.constants import GameState, Penalty, SecondaryState
-from robotstadium.gamecontroller.game_state_layer import GameStateBehavior, GameStateLayerConfig
+from robotstadium.behavior.game_state import GameStateBehavior, GameStateLayerConfig
 from robotstadium.gamecontroller.sender import MatchSetup, PacketBuilder
 from robotstadium.gamecontroller.tracker import GameStateTracker, TrackedGameState, TrackerConfig
 
