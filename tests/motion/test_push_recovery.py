@@ -15,12 +15,13 @@ from robotstadium.motion.step_adjust import StepAdjustConfig
 from robotstadium.motion.walk import WalkConfig
 from robotstadium.tools.motion_bench_push_survival import push_trial
 
-WALKING = dict(seed=303, impulse_ns=2.0, angle_rad=math.radians(-81.9), walking=True)
+# the bench's any-phase trial 6: pushed to the right 0.46 s later than the fixed moment
+WALKING = dict(seed=506, impulse_ns=2.0, angle_rad=math.radians(-77.22), walking=True, delay_s=0.46)
 STANDING = dict(seed=300, impulse_ns=2.5, angle_rad=math.radians(142.3), walking=False)
 
 
 def test_a_walking_robot_shoved_to_the_right_moves_its_landings_and_walks_on():
-    walk = replace(WalkConfig(), step_adjust=StepAdjustConfig(enabled=True))
+    walk = replace(WalkConfig(), step_adjust=StepAdjustConfig(enabled=True))  # the default
     engine = MotionEngine(EngineConfig(walk=walk))
     assert push_trial(Simulation(StadiumConfig()), engine=engine, **WALKING)
     assert engine.walker.landings_adjusted > 0

@@ -7,7 +7,11 @@ import math
 import pytest
 
 from robotstadium.motion import footsteps as fs
-from robotstadium.motion.step_adjust import CaptureError, StepAdjustConfig, adjusted_landing
+from dataclasses import replace
+
+import numpy as np
+
+from robotstadium.motion.step_adjust import CaptureError, StepAdjustConfig, adjusted_landing, com_shift
 from robotstadium.tools.motion_bench_push_survival import PushSurvivalConfig
 
 CONFIG = StepAdjustConfig()
@@ -41,6 +45,16 @@ def test_a_shove_backwards_shortens_the_step_in_the_support_foots_axes():
     rel = land.relative_to(turned)
     assert rel.x_m == pytest.approx(0.09 - CONFIG.max_backward_m)
     assert rel.y_m == pytest.approx(0.10)
+
+
+def test_the_centre_of_mass_moves_against_a_sideways_error_beyond_the_band_within_its_limit():
+    shifting = replace(CONFIG, com_shift_gain=1.0)
+    assert np.all(com_shift(CaptureError(0.0, 0.5 * CONFIG.dead_band_side_m), 0.0, shifting) == 0.0)
+    left = com_shift(CaptureError(0.0, CONFIG.dead_band_side_m + 0.01), 0.0, shifting)
+    assert left == pytest.approx([0.0, -0.01])  # the body rolls to the left: the hips go right
+    far = com_shift(CaptureError(0.0, 1.0), math.pi / 2, shifting)  # facing +y, the robot's left is -x
+    assert far == pytest.approx([shifting.com_shift_max_m, 0.0], abs=1e-12)
+    assert np.all(com_shift(CaptureError(0.0, 1.0), 0.0, replace(CONFIG, com_shift_gain=0.0)) == 0.0)
 
 
 @pytest.mark.parametrize("field,value", [("walking_impulse_ns", math.nan), ("standing_impulse_ns", -1.0),

@@ -27,19 +27,23 @@ GRAVITY_MPS2 = 9.81
 
 @dataclass(frozen=True)
 class StepAdjustConfig:
-    # Off by default: in 40 undisturbed episodes (eval --seed 1) it bought nothing (40/40 goals
-    # either way, 21 falls on against 20 off) and cost time (median 40.0 s to goal against 34.8);
-    # on, 2.0 N*s shoves on a robot walking straight at 0.32 m/s left 28/40 upright, off 25/40.
-    enabled: bool = False
+    # On: of 2.0 N*s shoves on a robot walking at full speed from 40 seeded directions (motion-bench
+    # push_survival), pushed at a random moment of the gait, 28/40 stood with the landings moved
+    # and the hips' shift below, 19/40 without; pushed at the bench's fixed moment (the right foot
+    # late in its swing), 24/40 against 23/40.
+    enabled: bool = True
     # Landing shift per metre of capture-point error. Walking at 0.32 m/s, 2.0 N*s shoves from 40
     # seeded directions: 25 of 40 stood without any shift, 30 at gain 1, 31 at 1.5, 30 at 2. Two
     # other reactions measured worse and are not here: landing at once when the body falls over
     # the support foot (27 of 40), and giving the CoM plan the measured velocity (26 of 40).
     gain: float = 1.5
     # The gait's own rocking stays inside these (2 m walks at 0.3 m/s: forward p95 5 cm, the
-    # heel strikes rock the pitch; sideways p95 1.3 cm, max 1.8 cm)
-    dead_band_forward_m: float = 0.08
-    dead_band_side_m: float = 0.03
+    # heel strikes rock the pitch; sideways p95 1.3 cm, max 1.8 cm). In play it rocks more: with
+    # 3 cm sideways and 8 cm forward, 20 undisturbed episodes (eval --seed 1) fell 12 times with
+    # the landings moved and 25 times with the hips' shift as well, against 1 without either
+    # (the shift drove the gait's own sway until the robot toppled); with 5 and 10 cm, 2 times.
+    dead_band_forward_m: float = 0.10
+    dead_band_side_m: float = 0.05
     max_forward_m: float = 0.08  # beyond the planned landing, in the walk frame
     max_backward_m: float = 0.06
     max_outward_m: float = 0.08  # away from the support foot
@@ -53,6 +57,13 @@ class StepAdjustConfig:
     velocity_leak_s: float = 0.5  # the velocity error forgets at this time constant
 
     replan_change_m: float = 0.004  # a landing moved less than this keeps the current plan
+    # The hips' answer, while the feet are planted: the planned centre of mass moves against the
+    # capture point's error beyond the dead bands (this much per metre, at most com_shift_max_m),
+    # which takes weight off the edge of the foot the body rolls over.
+    # Gain 0.7 (with 3 cm and 8 cm dead bands: 34/40 of the fixed-moment shoves stood, 1.0: 33/40,
+    # 2.0: 29/40; at a random moment 29/40, 1.0: 30/40).
+    com_shift_gain: float = 0.7
+    com_shift_max_m: float = 0.04
 
 
 @dataclass(frozen=True)
@@ -101,6 +112,20 @@ class CapturePointEstimator:
         offset = (float(tilt[0] - self.offset_mean[0]), float(tilt[1] - self.offset_mean[1]))
         v = (float(self.velocity[0]), float(self.velocity[1]))
         return CaptureError(offset[0] + v[0] / w, offset[1] + v[1] / w, offset, v)
+
+
+def com_shift(error: CaptureError, yaw_rad: float, config: StepAdjustConfig, sway_share: float = 0.0) -> np.ndarray:
+    """The offset (walk frame, m) added to the planned centre of mass against the capture error."""
+    if config.com_shift_gain == 0.0:
+        return np.zeros(2)
+    widen = 1.0 + config.turning_band_gain * sway_share
+    fx = -config.com_shift_gain * _beyond(error.forward_m, config.dead_band_forward_m * widen)
+    fy = -config.com_shift_gain * _beyond(error.left_m, config.dead_band_side_m * widen)
+    norm = math.hypot(fx, fy)
+    if norm > config.com_shift_max_m:
+        fx, fy = fx * config.com_shift_max_m / norm, fy * config.com_shift_max_m / norm
+    c, s = math.cos(yaw_rad), math.sin(yaw_rad)
+    return np.array([c * fx - s * fy, s * fx + c * fy])
 
 
 def _beyond(value: float, band: float) -> float:

@@ -26,7 +26,8 @@ from robotstadium.motion.leg_fk import LegKinematics
 from robotstadium.motion.leg_ik import solve_legs
 from robotstadium.motion.poses import STAND_POSE_RAD
 from robotstadium.motion.preview_control import PreviewConfig, PreviewController
-from robotstadium.motion.step_adjust import CaptureError, CapturePointEstimator, StepAdjustConfig, adjusted_landing
+from robotstadium.motion.step_adjust import (CaptureError, CapturePointEstimator, StepAdjustConfig, adjusted_landing,
+                                             com_shift)
 from robotstadium.motion.walk_balance import BalanceConfig, BalanceFeedback
 from robotstadium.motion.walk_timeline import Timeline, TimedStep, TimelineConfig, zmp_point
 from robotstadium.representations import SensorFrame
@@ -362,6 +363,9 @@ class WalkGenerator:
         tl = self.timeline
         n = cfg.preview.preview_ticks + 1
         com_xy = self.preview.step(self._reference(tl, n))
+        if cfg.step_adjust.enabled:
+            com_xy = com_xy + com_shift(self.capture_error, left.theta_rad + 0.5 * wrap_rad(right.theta_rad - left.theta_rad),
+                                        cfg.step_adjust)
         left, right, lift_l, lift_r, swinging = tl.feet_at(self.t_s, self.left, self.right)
         height = self.start_height_m + (cfg.torso_height_m - self.start_height_m) * ramp
         yaw = left.theta_rad + 0.5 * wrap_rad(right.theta_rad - left.theta_rad)
