@@ -167,9 +167,19 @@ def test_scores_with_noisy_percepts_and_pose(seed):
     _assert_kicks_toward_goal(world)
 
 
-def test_no_walking_right_after_a_kick_and_speeds_ramp_up():
+@pytest.mark.parametrize("approach_walk", ["walk_to", "velocity"])
+def test_no_walking_right_after_a_kick(approach_walk):
     world = ToyWorld(RobotPose(-1.0, 0.0, 0.0), (0.5, 0.3))
-    behavior = FieldPlayerBehavior()
+    behavior = FieldPlayerBehavior(dataclasses.replace(DEFAULT_FIELD_PLAYER, approach_walk=approach_walk))
+    trace = run(world, behavior, lambda w, b: w.goal is not None, max_time_s=60.0)
+    kicked = next(r.time_s for r in behavior.log if r.event == "T11")
+    walks = [t for t, state, q in trace if q.kind in ("walk", "walk_to") and state != "E6"]
+    assert walks and not any(kicked <= t < kicked + behavior.config.settle_after_motion_s for t in walks)
+
+
+def test_velocity_walks_ramp_up():
+    world = ToyWorld(RobotPose(-1.0, 0.0, 0.0), (0.5, 0.3))
+    behavior = FieldPlayerBehavior(dataclasses.replace(DEFAULT_FIELD_PLAYER, approach_walk="velocity"))
     trace = run(world, behavior, lambda w, b: w.goal is not None, max_time_s=60.0)
     kicked = next(r.time_s for r in behavior.log if r.event == "T11")
     settle = behavior.config.settle_after_motion_s

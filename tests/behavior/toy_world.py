@@ -32,6 +32,9 @@ class ToyConfig:
     camera_height_m: float = 0.5
     turn_rate_radps: float = 0.8
     walk_to_speed_mps: float = 0.08
+    #: farther than this from its target a walk_to walks at full stride, as the real walk does
+    walk_to_stride_beyond_m: float = 0.4
+    walk_to_stride_mps: float = 0.25
     sweep_dwell_s: float = 0.25
     kick_duration_s: float = 0.8
     kick_distance_m: float = 2.5
@@ -233,7 +236,8 @@ class ToyWorld:
             rx, ry = field_to_robot(RobotPose(o.x_m, o.y_m, o.theta_rad), tx, ty)
             rth = wrap_rad(tth - o.theta_rad)
             dist = math.hypot(rx, ry)
-            step = min(dist, self.config.walk_to_speed_mps * dt)
+            speed = self.config.walk_to_stride_mps if dist > self.config.walk_to_stride_beyond_m else self.config.walk_to_speed_mps
+            step = min(dist, speed * dt)
             turn = math.copysign(min(abs(rth), self.config.turn_rate_radps * dt), rth)
             self._move_robot(rx / dist * step if dist > 1e-9 else 0.0, ry / dist * step if dist > 1e-9 else 0.0, turn)
             self._done = dist < 0.005 and abs(rth) < 0.01

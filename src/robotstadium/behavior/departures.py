@@ -27,7 +27,8 @@ DEPARTURES: tuple[Departure, ...] = (
     Departure("walk-rule", "walk rule", "walk.walk_rule", "paper",
               "V.A.1: the number of steps is the distance divided by the step size, truncated; the robot "
               "walks them and stops",
-              "closed_loop: velocities steered every tick towards a point behind the ball",
+              "closed_loop: the point behind the ball sent to the walk as its target, sent again as "
+              "the point moves; the walk steers every step at it and turns to the kick heading",
               "no stop to look again every leg; a moved ball bends the path at once"),
     Departure("turns", "turns", "walk.turn_rule", "paper_10deg",
               "V.A.2: turns in place in steps of about 10 deg, at most 5 deg of error",
@@ -43,6 +44,11 @@ DEPARTURES: tuple[Departure, ...] = (
               "IV.B: after each image without the goal (ball), T1 (T4), and a second image by a sweep",
               "per_sweep: one event after a whole pass of the neck (7 images)",
               "the same images; fewer events in the log, a pass is the unit the turns count"),
+    Departure("ball-recall", "E3 looks where the ball was", "ball_recall_s", 0.0,
+              "IV.B, V.A.5: E3 sweeps the head for the ball",
+              "a ball seen in the last 5 s (during E1's sweep, say) is looked at first, for 0.6 s, "
+              "then the sweep",
+              "E1's level sweep has often seen the ball already; a pass of the neck costs 1.5-2 s"),
     Departure("e1-body-turn", "E1's body turn", "goal_search_body_turn", False,
               "IV.B: E1 sweeps the head only",
               "a 40 deg turn after each pass without both posts",

@@ -11,9 +11,9 @@ import math
 from typing import Callable
 
 from robotstadium.behavior import head, kick_plan
-from robotstadium.behavior.kick_approach import kick_request, paper_walk, step_to_kick, walk
+from robotstadium.behavior.kick_approach import kick_request, paper_walk, step_to_kick, walk, walk_to_point
 from robotstadium.behavior.field_player_config import FieldPlayerConfig
-from robotstadium.behavior.field_player_guards import turn_done
+from robotstadium.behavior.field_player_guards import detour_ahead, turn_done
 from robotstadium.behavior.geometry import (Point, direction_rad, detour_waypoint, field_to_robot, kick_direction_rad,
                                             post_heading_correction_rad, wrap_rad)
 from robotstadium.behavior.situation import BehaviorMemory, Situation
@@ -97,7 +97,10 @@ def enter(state: str, event: str | None, s: Situation, m: BehaviorMemory, c: Fie
             _continue_sweep(s, m, c)
     elif state == "E3":
         m.attempts = 0
-        _start_sweep(s, m, c)
+        if s.ball_rel is not None and s.ball_age_s < c.ball_recall_s:
+            m.start_phase("recall", s.time_s)  # seen during E1's sweep: look there first
+        else:
+            _start_sweep(s, m, c)
     elif state == "E5":
         m.start_phase("walk", s.time_s)
         rest = ball_rest_point(s, c, field)
@@ -156,6 +159,11 @@ def act_e2(s, m, c, field) -> MotionRequest:
 def act_e3(s, m, c, field) -> MotionRequest:
     # During the turn the bottom camera looks at the feet: the one place the sweeps do not see.
     feet = HeadRequest(kind="fixed", pitch_rad=c.feet_look_pitch_rad, camera="CameraBottom")
+    if m.phase == "recall":
+        if s.phase_time_s <= c.ball_recall_look_s and s.ball_rel is not None:
+            look = head.look_at(s.ball_rel, head.ball_camera_for(math.hypot(*s.ball_rel), m, c))
+            return MotionRequest("stand", head=look, request_id=m.request_id)
+        _start_sweep(s, m, c)
     return _search(s, m, c, head.ball_sweep(c), feet)
 
 
@@ -213,6 +221,10 @@ def act_e5(s, m, c, field) -> MotionRequest:
     if math.hypot(*target_rel) < c.replan_arrived_m and math.hypot(*s.ball_rel) > c.ball_at_feet_m + c.inconsistent_m:
         # At the plan's end with the ball still far: pose and ball disagree; trust the ball.
         target_rel, heading = s.ball_rel, None
+    elif c.walk.walk_rule == "closed_loop" and c.approach_walk == "walk_to":
+        if detour_ahead(robot, m.plan_ball, c, field, s.attack_colour):
+            heading = math.atan2(target_rel[1], target_rel[0])  # round the ball facing the way
+        return walk_to_point(s, m, c, target, heading, look)
     return _walk_at(s, m, c, target_rel, heading, look)
 
 

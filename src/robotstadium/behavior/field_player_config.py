@@ -77,6 +77,10 @@ class FieldPlayerConfig:
     # the horizon. Level (pitch 0) it saw only beyond 1.6 m, and a ball put down near the robot,
     # the one it can reach soonest, waited for the second pass *(choice)*.
     ball_sweep_pitch_rad: float = 15.0 * DEG
+    #: E3 entered with a ball seen this recently (during E1's sweep, say): the head looks where
+    #: it was for at most ball_recall_look_s before sweeping, instead of a 1.5-2 s pass *(choice)*
+    ball_recall_s: float = 5.0
+    ball_recall_look_s: float = 0.6
     #: E3: after this many failed passes (both elevations) turn in place, looking at the feet
     ball_passes_before_turn: int = 2
     ball_search_turn_rad: float = 180.0 * DEG  # *(choice)*: a pass covers about +-140 deg
@@ -120,7 +124,19 @@ class FieldPlayerConfig:
     #: behind, at most this much *(choice)*
     approach_lead_fraction: float = 0.4
     approach_lead_max_m: float = 0.6
+    #: E5's walk: "walk_to", the point behind the ball sent to the walk as a target (re-sent when
+    #: it moves by approach_retarget_m), which steers each step on odometry; "velocity", steered
+    #: every tick with velocities, whose turn the walk integrates into a heading goal of its own
+    #: (at the walk's 60 deg/s the heading swung +-35 deg around the path) *(choice)*
+    approach_walk: Literal["walk_to", "velocity"] = "walk_to"
+    approach_retarget_m: float = 0.08
+    #: nearer the point than this with more than this turn left, turn on the spot first *(choice)*
+    turn_first_within_m: float = 0.5
+    turn_first_rad: float = 60.0 * DEG
     detour_radius_m: float = 0.35  # pass the ball at this distance when on its goal side
+    #: E5 passing the ball on a detour is no T9, unless it comes nearer than this (then E6 takes
+    #: over: a detour that cut closer walked into the ball and fell, seed 100005) *(choice)*
+    detour_pass_m: float = 0.25
     #: where the ball must lie for each kick, and how precisely, is the motion's (motion.kicks);
     #: T10 wants it within this fraction of the kick's own tolerance
     kick_tolerance_scale: float = 1.0
@@ -143,6 +159,9 @@ class FieldPlayerConfig:
     #: E6's first walk_to step is asked for while still walking (no stop to judge first)
     step_while_walking: bool = True
     fine_exit_factor: float = 2.0  # ... until the ball is this many times farther off the spot
+    #: after a step has ended the ball is judged off the spot (another step) only this much later:
+    #: at once, the walk's last sway put it 1-2 cm off and 3 cm steps followed each other for 6 s
+    fine_judge_after_s: float = 0.3
     fine_step_timeout_s: float = 8.0  # a walk_to step not done by then: stand and judge again
     fine_replan_m: float = 0.08  # the ball this far from where the step plan expects it (beyond the sway): replan
     post_look_s: float = 0.8  # E6: look for the first post this long before stepping

@@ -13,6 +13,7 @@ from typing import Callable
 from robotstadium.behavior import kick_plan
 from robotstadium.behavior.field_player_config import FieldPlayerConfig
 from robotstadium.behavior.fsm import CauseValue
+from robotstadium.behavior.geometry import Point, detour_waypoint, kick_direction_rad
 from robotstadium.behavior.situation import BehaviorMemory, Situation
 from robotstadium.field import FieldConfig
 
@@ -129,9 +130,25 @@ def leave_e5(s, m, c, field) -> Fired | None:
     if lost:
         return lost
     bx, by = s.ball_rel
-    if math.hypot(bx, by) < c.ball_at_feet_m and abs(math.atan2(by, bx)) < c.ball_at_feet_bearing_rad:
+    distance = math.hypot(bx, by)
+    if (distance < c.ball_at_feet_m and abs(math.atan2(by, bx)) < c.ball_at_feet_bearing_rad
+            and not (distance > c.detour_pass_m and _detouring(s, c, field))):
         return "T9", ball_cause(s)
     return None
+
+
+def _detouring(s: Situation, c: FieldPlayerConfig, field: FieldConfig) -> bool:
+    """E5 is still walking round the ball from its goal side: passing it is not arriving at it
+    (E6 then turned up to 130 deg beside the ball, 4-10 s of side steps)."""
+    if s.pose is None or s.ball_field is None:
+        return False
+    return detour_ahead((s.pose.x_m, s.pose.y_m), s.ball_field, c, field, s.attack_colour)
+
+
+def detour_ahead(robot: Point, ball: Point, c: FieldPlayerConfig, field: FieldConfig, colour: str) -> bool:
+    """The robot is on the ball's goal side: the approach leads round the ball first."""
+    direction = kick_direction_rad(ball, field, colour)
+    return detour_waypoint(robot, ball, direction, c.approach_behind_m, c.detour_radius_m) is not None
 
 
 def leave_e6(s, m, c, field) -> Fired | None:

@@ -14,7 +14,7 @@ import math
 
 from robotstadium.behavior import head, kick_plan
 from robotstadium.behavior.field_player_config import FieldPlayerConfig
-from robotstadium.behavior.geometry import carry_point, detour_waypoint, field_to_robot, kick_direction_rad
+from robotstadium.behavior.geometry import Point, carry_point, detour_waypoint, field_to_robot, kick_direction_rad
 from robotstadium.behavior.situation import BehaviorMemory, Situation
 from robotstadium.behavior.walk_control import WalkControlConfig, paper_leg, planned_turn_rad, walk_velocities
 from robotstadium.field import FieldConfig
@@ -62,6 +62,28 @@ def paper_walk(s: Situation, m: BehaviorMemory, target: tuple[float, float], loo
     return MotionRequest(kind, dx_m=dx, dtheta_rad=dtheta, head=look, request_id=m.request_id)
 
 
+def walk_to_point(s, m, c, target: Point, heading: float, look: HeadRequest) -> MotionRequest:
+    """A walk to a field point as a walk_to target (E5's approach, E6's way to the stance): the
+    walk steers each step at it on odometry and turns by `heading` (relative) on the last ones;
+    a new request only when the point has moved (a new id retargets the running walk without
+    stopping it)."""
+    if s.time_s < m.no_walk_until_s:
+        m.approach_goal = None
+        return MotionRequest("stand", head=look, request_id=m.request_id)
+    dx, dy = field_to_robot(s.pose, *target)
+    # Near the point with a large turn left: turn on the spot first. Side steps and a turn of
+    # 100-150 deg at once beside the ball fell 6 times in one episode (seed 100005).
+    turn_first = math.hypot(dx, dy) < c.turn_first_within_m and abs(heading) > c.turn_first_rad
+    if (m.approach_goal is None or m.approach_request_id != m.request_id or s.motion_finished(m.request_id)
+            or math.dist(m.approach_goal, target) > c.approach_retarget_m or turn_first != m.approach_turn_first):
+        m.new_request()
+        m.approach_request_id, m.approach_goal, m.approach_turn_first = m.request_id, target, turn_first
+    if m.approach_turn_first:
+        return MotionRequest("walk_to", dtheta_rad=heading, head=look, request_id=m.request_id)
+    dx, dy = field_to_robot(s.pose, *m.approach_goal)
+    return MotionRequest("walk_to", dx_m=dx, dy_m=dy, dtheta_rad=heading, head=look, request_id=m.request_id)
+
+
 def fine_step_target(s: Situation, m: BehaviorMemory, c: FieldPlayerConfig, field: FieldConfig) -> tuple[float, float, float]:
     """(dx, dy, dtheta) that puts the ball at the kick spot: after turning by dtheta at (dx, dy)
     the ball, seen from there, sits at the target. Solved in the robot frame of now."""
@@ -73,9 +95,18 @@ def fine_step_target(s: Situation, m: BehaviorMemory, c: FieldPlayerConfig, fiel
 
 
 def _stand_and_judge(s, m, look: HeadRequest) -> MotionRequest:
-    m.settled = True
+    m.settled, m.settled_s = True, s.time_s
     m.new_request()
     return MotionRequest("stand", head=look, request_id=m.request_id)
+
+
+def _hold(m: BehaviorMemory, look: HeadRequest) -> MotionRequest:
+    """Stand where the last step ended, under the step's own request: a stand request (a new
+    kind is a new id) would start the motion's stand transition again, 0.65 s before T10 could fire."""
+    if m.fine_request_id != m.request_id:
+        return MotionRequest("stand", head=look, request_id=m.request_id)
+    dx, dy, dtheta = m.fine_target
+    return MotionRequest("walk_to", dx_m=dx, dy_m=dy, dtheta_rad=dtheta, head=look, request_id=m.request_id)
 
 
 def _start_step(s, m, c, field) -> None:
@@ -91,9 +122,10 @@ def _fine_step(s, m, c, field, look: HeadRequest) -> MotionRequest:
     the ball percept, asked for at once even while walking; the ball's position is judged when
     the step has ended and the robot stands (the walk sways the torso by centimetres)."""
     if m.settled:
-        if not s.motion_finished(m.request_id) or kick_plan.tolerance_error(s, m, c, field) < 1.0:
+        if (not s.motion_finished(m.request_id) or kick_plan.tolerance_error(s, m, c, field) < 1.0
+                or s.time_s - m.settled_s < c.fine_judge_after_s):
             # still settling, or on the spot: kick_plan.positioned fires T10 after the hold time
-            return MotionRequest("stand", head=look, request_id=m.request_id)
+            return _hold(m, look)
         _start_step(s, m, c, field)  # off the spot: one step from here
     elif m.fine_request_id != m.request_id:
         if not c.step_while_walking:
@@ -102,10 +134,9 @@ def _fine_step(s, m, c, field, look: HeadRequest) -> MotionRequest:
     expected = carry_point(m.fine_plan_ball, m.fine_plan_odometry, s.motion.odometry)
     ball_moved = math.dist(expected, s.ball_rel) > c.fine_replan_m
     if s.motion_finished(m.request_id):
-        # the step has ended standing: judge from here, under the step's request (a new stand
-        # request would start the stand transition again)
-        m.settled = True
-        return MotionRequest("stand", head=look, request_id=m.request_id)
+        # the step has ended standing: judge from here, once the walk's last sway has died down
+        m.settled, m.settled_s = True, s.time_s
+        return _hold(m, look)
     if ball_moved or s.time_s - m.fine_started_s > c.fine_step_timeout_s:
         return _stand_and_judge(s, m, look)
     dx, dy, dtheta = m.fine_target
@@ -138,6 +169,10 @@ def step_to_kick(s, m, c, field) -> MotionRequest:
     target = field_to_robot(s.pose, *goal_point)
     if c.walk.walk_rule == "paper":
         return paper_walk(s, m, target, look, c.walk)
+    if c.approach_walk == "walk_to":
+        # round the ball facing the way, then to the stance's heading
+        heading = math.atan2(target[1], target[0]) if detour is not None else kick_plan.heading_error_rad(s, m, c, field)
+        return walk_to_point(s, m, c, goal_point, heading, look)
     vx, vy, vth = walk_velocities(target, kick_plan.heading_error_rad(s, m, c, field), c.walk)
     return walk(s, m, vx, vy, vth, look, c.walk)
 

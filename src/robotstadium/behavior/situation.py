@@ -52,6 +52,7 @@ class BehaviorMemory:
     kick_side_sign: float = 0.0  # side kick: +1 the kick goes to the robot's left, -1 right
     positioned_since_s: float | None = None
     settled: bool = False  # standing still inside the kick tolerances
+    settled_s: float = 0.0  # since when (the end of the last step, or the stand asked for)
     fine_request_id: int = -1  # the walk_to request of the last fine step
     fine_plan_ball: Point | None = None  # the ball (robot frame) that step was planned on ...
     fine_plan_odometry: Odometry = field(default_factory=Odometry)  # ... at this odometry
@@ -69,6 +70,9 @@ class BehaviorMemory:
     replans: int = 0
     paper_leg: tuple[str, float, float] | None = None  # the paper's walk: the leg being walked ...
     paper_leg_request_id: int = -1  # ... under this request id
+    approach_goal: Point | None = None  # E5's walk_to: the field point it was sent to ...
+    approach_request_id: int = -1  # ... under this request id, ...
+    approach_turn_first: bool = False  # ... turning on the spot before it walks there
 
     def new_request(self) -> int:
         self.request_id += 1
