@@ -28,6 +28,34 @@ def test_an_interrupted_run_says_interrupted_and_keeps_its_files(tmp_path):
     assert (tmp_path / "trace.jsonl").exists() and not [p for p in tmp_path.iterdir() if p.name.startswith(".partial")]
 
 
+def test_video_and_replay_grow_under_a_temporary_name_and_an_interrupted_run_keeps_them_whole(tmp_path):
+    from robotstadium.experiments.video import VideoConfig
+    from robotstadium.replay.files import check_recording
+
+    seen_while_running = []
+
+    def stop(t: float) -> None:
+        if t > 0.5:
+            seen_while_running.append(sorted(p.name for p in tmp_path.iterdir()))
+            raise KeyboardInterrupt
+
+    cfg = EpisodeConfig(seed=3, out_dir=tmp_path, video=True, record=True, video_config=VideoConfig(size_px=(320, 240)))
+    with pytest.raises(KeyboardInterrupt):
+        run_episode(cfg, on_tick=stop)
+    running = seen_while_running[0]
+    assert "video.mp4" not in running and "replay.rrd" not in running
+    assert any(n.startswith(".partial") and n.endswith("video.mp4") for n in running)
+    assert any(n.startswith(".partial") and n.endswith("replay.rrd") for n in running)
+    summary = json.loads((tmp_path / "summary.json").read_text())
+    assert summary["outcome"] == "interrupted" and summary["video"]["complete"]
+    assert summary["video"]["path"] == str(tmp_path / "video.mp4") and summary["video"]["frames"] >= 12
+    import imageio.v2 as imageio
+
+    assert imageio.get_reader(tmp_path / "video.mp4").count_frames() == summary["video"]["frames"]
+    assert check_recording(tmp_path / "replay.rrd")["chunks"] > 0
+    assert not [p for p in tmp_path.iterdir() if p.name.startswith(".partial")]
+
+
 @pytest.mark.parametrize("seed", range(30))
 def test_a_given_ball_is_used_exactly_even_near_the_drawn_robot(seed):
     ball = (0.1, -0.2)

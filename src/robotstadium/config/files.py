@@ -11,6 +11,7 @@ from __future__ import annotations
 import hashlib
 import json
 import tomllib
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Iterable, Mapping
 
@@ -73,17 +74,31 @@ def _lay(base: dict, over: Mapping) -> dict:
     return out
 
 
+@dataclass(frozen=True)
+class Flag:
+    """The value a command-line flag gave a configuration key: a bad one is named by the flag the
+    user typed (and the key), not by the key alone."""
+
+    option: str  # e.g. "--time-limit"
+    value: Any  # None: not given
+
+
 def load(config_file: Path | str | None = None, sets: Iterable[str] = (),
          flags: Mapping[str, Any] | None = None) -> Configuration:
     """The effective configuration; flags map key paths to the values given on the command line
-    (None: not given)."""
+    (None: not given), each plain or as a `Flag`."""
     data: dict = read_file(config_file) if config_file is not None else {}
     for item in sets:
         data = _lay(data, parse_set(item))
+    options = {}
     for key, value in (flags or {}).items():
+        if isinstance(value, Flag):
+            option, value = value.option, value.value
+            if value is not None:
+                options[key] = option
         if value is not None:
             data = _lay(data, nest(key, value))
-    return validate(Configuration, data, DEFAULT_CONFIGURATION)
+    return validate(Configuration, data, DEFAULT_CONFIGURATION, options)
 
 
 def _without_none(data: Any) -> Any:
@@ -112,4 +127,4 @@ def record(configuration: Configuration) -> dict:
     return {"config": as_data(configuration), "config_hash": config_hash(configuration)}
 
 
-__all__ = ["load", "read_file", "parse_set", "to_toml", "config_hash", "as_data", "record"]
+__all__ = ["Flag", "load", "read_file", "parse_set", "to_toml", "config_hash", "as_data", "record"]

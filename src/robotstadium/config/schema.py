@@ -16,7 +16,7 @@ import math
 import types
 import typing
 from pathlib import Path
-from typing import Any, Literal, Union
+from typing import Any, Literal, Mapping, Union
 
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, create_model
 
@@ -152,17 +152,18 @@ def merge(base: dict, override: dict) -> dict:
     return out
 
 
-def validate(cls: type, data: dict, defaults: Any) -> Any:
-    """`data` (a partial tree) over `defaults` (an instance of `cls`), validated, as a `cls`."""
+def validate(cls: type, data: dict, defaults: Any, options: Mapping[str, str] | None = None) -> Any:
+    """`data` (a partial tree) over `defaults` (an instance of `cls`), validated, as a `cls`.
+    `options`: the command-line flag that set a key path, named in its error beside the key."""
     try:
         model = model_for(cls).model_validate(merge(to_data(defaults), data))
     except ValidationError as exc:
-        raise ConfigError(describe(exc)) from None
+        raise ConfigError(describe(exc, options)) from None
     return _from_model(cls, model)
 
 
-def describe(exc: ValidationError) -> str:
-    """One line per problem: the key path, what is wrong, the value given."""
+def describe(exc: ValidationError, options: Mapping[str, str] | None = None) -> str:
+    """One line per problem: the flag (if one set it) and the key path, what is wrong, the value given."""
     problems = []
     for error in exc.errors():
         loc = [str(part) for part in error["loc"] if not _is_union_tag(part)]
@@ -170,6 +171,8 @@ def describe(exc: ValidationError) -> str:
         value = error.get("input")
         if error["type"] == "extra_forbidden":
             problems.append(f"unknown configuration key {path} (value {value!r})")
+        elif options and path in options:
+            problems.append(f"{options[path]} {value!r} (configuration key {path}): {error['msg'].lower()}")
         else:
             problems.append(f"configuration key {path}: {error['msg'].lower()}, got {value!r}")
     return "; ".join(dict.fromkeys(problems))

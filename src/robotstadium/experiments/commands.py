@@ -10,6 +10,7 @@ from typing import Optional
 
 import typer
 
+from robotstadium.config.files import Flag
 from robotstadium.config.options import (
     CONFIG_OPTION, OVERWRITE_OPTION, SET_OPTION, ConfigFile, Sets, effective, write_config,
 )
@@ -84,9 +85,11 @@ def run(
     ball_xy = floats(ball, 2, "--ball") if ball is not None else None
     video_config = video_config_from(video_size, video_fps)
     configuration = effective(config_file, sets, {
-        "experiment.seed": seed, "experiment.start_fallen": start_fallen, "experiment.time_limit_s": time_limit,
-        "experiment.disturb": disturb, "experiment.move_ball_every_s": move_ball_every, "experiment.push_every_s": push_every,
-        "experiment.attack": attack, "experiment.player": player, "experiment.goals": goals})
+        "experiment.seed": Flag("--seed", seed), "experiment.start_fallen": Flag("--start-fallen", start_fallen),
+        "experiment.time_limit_s": Flag("--time-limit", time_limit), "experiment.disturb": Flag("--disturb", disturb),
+        "experiment.move_ball_every_s": Flag("--move-ball-every", move_ball_every),
+        "experiment.push_every_s": Flag("--push-every", push_every), "experiment.attack": Flag("--attack", attack),
+        "experiment.player": Flag("--player", player), "experiment.goals": Flag("--goals", goals)})
     cfg = configuration.episode(robot_pose=robot_pose, ball_xy_m=ball_xy, video=not no_video, out_dir=out_dir,
                                 configuration=config_record(configuration), video_config=video_config,
                                 record=record, viewer=viewer)
@@ -146,9 +149,11 @@ def eval_command(
     from robotstadium.config import config_hash, record
 
     configuration = effective(config_file, sets, {
-        "experiment.seed": seed, "experiment.disturb": disturb, "experiment.time_limit_s": time_limit,
-        "experiment.move_ball_every_s": move_ball_every, "experiment.push_every_s": push_every,
-        "experiment.player": player, "experiment.goals": goals})
+        "experiment.seed": Flag("--seed", seed), "experiment.disturb": Flag("--disturb", disturb),
+        "experiment.time_limit_s": Flag("--time-limit", time_limit),
+        "experiment.move_ball_every_s": Flag("--move-ball-every", move_ball_every),
+        "experiment.push_every_s": Flag("--push-every", push_every), "experiment.player": Flag("--player", player),
+        "experiment.goals": Flag("--goals", goals)})
     experiment = configuration.experiment
     seed, disturb, time_limit, player = experiment.seed, experiment.disturb, experiment.time_limit_s, experiment.player
     from rich.console import Console

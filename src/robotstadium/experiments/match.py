@@ -248,6 +248,8 @@ def run_match(cfg: MatchConfig, on_tick: Callable[[float, list[int]], None] | No
                     json.dumps({"t": round(t, 3), "robot": r, "state": s}) + "\n" for t, r, s in states.changes))
         if watch.replay_summary is not None:
             summary["replay"] = watch.replay_summary
+        if watch.video_summary is not None:
+            summary["video"] = watch.video_summary
         # the machine is shared: CPU time says what the match costs, wall time what it took
         summary["cpu_time_s"] = round(time.process_time() - cpu0, 2)
         summary["rtf_cpu"] = round(sim.time_s / summary["cpu_time_s"], 3) if summary["cpu_time_s"] > 0 else None

@@ -10,6 +10,7 @@ from typing import Optional
 
 import typer
 
+from robotstadium.config.files import Flag
 from robotstadium.config.options import (
     CONFIG_OPTION, OVERWRITE_OPTION, SET_OPTION, ConfigFile, Sets, effective, write_config,
 )
@@ -72,9 +73,10 @@ def match(
     from robotstadium.player_interface import PlayerContext
 
     configuration = effective(config_file, sets, {
-        "match.half_s": half_s, "match.seed": seed, "match.players_per_team": players_per_team,
-        "match.camera_fps": camera_fps, "match.brain_processes": brain_processes, "match.team_a": team_a,
-        "match.team_b": team_b})
+        "match.half_s": Flag("--half-s", half_s), "match.seed": Flag("--seed", seed),
+        "match.players_per_team": Flag("--players-per-team", players_per_team),
+        "match.camera_fps": Flag("--camera-fps", camera_fps), "match.brain_processes": Flag("--brain-processes", brain_processes),
+        "match.team_a": Flag("--team-a", team_a), "match.team_b": Flag("--team-b", team_b)})
     m = configuration.match
     if configuration.field != DEFAULT_FIELD:
         _fail("field: a match is played on the default field only (its kick-off spots and the stadium "

@@ -69,6 +69,7 @@ class MatchWatch:
         self._writer = self._replay = self._viewer = None
         self._events_seen = 0
         self.replay_summary: dict | None = None
+        self.video_summary: dict | None = None
         if config.viewer:
             from robotstadium.replay.live_viewer import LiveViewer
 
@@ -127,7 +128,7 @@ class MatchWatch:
 
     def close(self) -> None:
         if self._writer is not None:
-            self._writer.close()
+            self.video_summary = self._writer.close()
             self._writer = None
         if self._viewer is not None:
             self._viewer.close()

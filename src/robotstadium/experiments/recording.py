@@ -157,7 +157,7 @@ class EpisodeRecorder:
 
     def close(self, summary: dict) -> None:
         if self._writer is not None:
-            self._writer.close()
+            summary["video"] = self._writer.close()
             self._writer = None
         if self._viewer is not None:
             self._viewer.close()

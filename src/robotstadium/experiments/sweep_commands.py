@@ -9,6 +9,7 @@ from typing import List, Optional
 
 import typer
 
+from robotstadium.config.files import Flag
 from robotstadium.config.options import (
     CONFIG_OPTION, OVERWRITE_OPTION, SET_OPTION, ConfigFile, Sets, effective, write_config,
 )
@@ -87,8 +88,8 @@ def sweep(
     from robotstadium.experiments.sweep_plots import save_sweep_plots
     from robotstadium.experiments.sweep_store import SweepStore
 
-    flags = {"experiment.seed": seed, "experiment.disturb": disturb, "experiment.time_limit_s": time_limit,
-             "experiment.player": player}
+    flags = {"experiment.seed": Flag("--seed", seed), "experiment.disturb": Flag("--disturb", disturb),
+             "experiment.time_limit_s": Flag("--time-limit", time_limit), "experiment.player": Flag("--player", player)}
     configuration = effective(config_file, sets, flags)
     points, bounds, option = _points(grid, random, samples, configuration.experiment.seed)
     if bounds:  # a range's bounds are checked as given, before the values drawn between them

@@ -5,12 +5,17 @@ The panel sits beside the field, never over it, so it cannot hide a robot or the
 rendered and encoded in a thread of its own, with its own copy of the model and its own MjData
 (the simulation changes colours and gains in its model while it runs): MuJoCo and ffmpeg leave
 Python's lock while they work, so on a machine with a free core the video costs little wall time.
+
+The file grows under a temporary name (outputs.partial_name) and takes its own name when it is
+closed whole: a run killed outright leaves no half-written `video.mp4`; an interrupted run
+(Ctrl-C, SIGTERM) closes the writer on its way out and keeps the video of what was played.
 """
 
 from __future__ import annotations
 
 import copy
 import math
+import os
 import queue
 import threading
 from dataclasses import dataclass
@@ -18,6 +23,8 @@ from pathlib import Path
 
 import cv2
 import numpy as np
+
+from robotstadium.outputs import partial_name
 
 MIN_SIZE_PX = (320, 240)
 MAX_SIZE_PX = (3840, 2160)
@@ -72,11 +79,13 @@ class VideoWriter:
         validate_video(config)
         self.config = config
         self.path = Path(path)
+        self._partial = partial_name(self.path)
         self.frames = 0
         self._next_s = 0.0
         self._model = copy.deepcopy(model)
         self._queue: queue.Queue = queue.Queue(maxsize=8)
         self._error: BaseException | None = None
+        self._summary: dict | None = None
         self._thread = threading.Thread(target=self._run, name="video", daemon=True)
         self._thread.start()
 
@@ -92,10 +101,23 @@ class VideoWriter:
         self._queue.put((data.qpos.copy(), panel))  # blocks when the renderer is behind
         self.frames += 1
 
-    def close(self) -> None:
+    def close(self) -> dict:
+        """Ends the file; it takes its name only if every frame was encoded (else it stays under
+        its temporary name, which the returned summary gives). Returns what was written."""
+        if self._summary is not None:
+            return self._summary
         if self._thread.is_alive():
             self._queue.put(None)
             self._thread.join()
+        whole = self._error is None and self._partial.exists()
+        if whole:
+            os.replace(self._partial, self.path)
+        written = self.path if whole else self._partial if self._partial.exists() else None
+        self._summary = {"path": str(written) if written else None, "frames": self.frames, "complete": whole,
+                         "size_bytes": written.stat().st_size if written else 0}
+        if self._error is not None:
+            self._summary["error"] = f"{type(self._error).__name__}: {self._error}"
+        return self._summary
 
     # --- the video thread --------------------------------------------------------------------
     def _run(self) -> None:
@@ -117,7 +139,7 @@ class VideoWriter:
             data = mujoco.MjData(self._model)
             camera = overview_camera()
             camera.distance *= max(1.0, (4 / 3) / (field_w / h))  # a narrower field area: step back
-            writer = imageio.get_writer(self.path, fps=self.config.fps, codec="libx264", quality=6,
+            writer = imageio.get_writer(self._partial, fps=self.config.fps, codec="libx264", quality=6,
                                         macro_block_size=16, ffmpeg_log_level="error",
                                         output_params=["-preset", self.config.encoder_preset])
             while True:

@@ -12,11 +12,15 @@ Time is the simulated clock (timeline `sim_time`). What is written:
     game/state, game/secondary_state, game/score/<team>, game/events
 
 Everything is buffered and sent as columns every `flush_every_s` of simulated time (columns.py).
+The file grows under a temporary name (outputs.partial_name) and takes its own when closed, so a
+`replay.rrd` is always a whole recording (a run killed outright leaves only the temporary file,
+which `rerun` still opens).
 """
 
 from __future__ import annotations
 
 import math
+import os
 import uuid
 from dataclasses import dataclass
 from pathlib import Path
@@ -27,6 +31,7 @@ import numpy as np
 import rerun as rr
 
 from robotstadium.field import COLOURS_RGBA
+from robotstadium.outputs import partial_name
 from robotstadium.replay.columns import TIMELINE, ColumnBuffer
 from robotstadium.replay.minds import MindSnapshot
 from robotstadium.replay.scene import BodyPoses, log_static_scene
@@ -63,9 +68,10 @@ class ReplayRecorder:
                  robot_colours: Sequence[str] | None = None, config: ReplayConfig = ReplayConfig(),
                  blueprint=None) -> None:
         self.path = Path(path)
+        self._partial = partial_name(self.path)
         self.config = config
         self.stream = rr.RecordingStream(APPLICATION_ID, recording_id=str(uuid.uuid4()))
-        self.stream.save(self.path, default_blueprint=blueprint)
+        self.stream.save(self._partial, default_blueprint=blueprint)
         self.stream.set_time(TIMELINE, duration=0.0)
         log_static_scene(self.stream, sim.model)
         self.poses = BodyPoses(self.stream, sim.model)
@@ -234,7 +240,9 @@ class ReplayRecorder:
             self._closed = True
             self.flush()
             self.stream.flush()
-            self.stream.disconnect()
+            self.stream.disconnect()  # the file is closed, with its footer
+            if self._partial.exists():
+                os.replace(self._partial, self.path)
         size = self.path.stat().st_size if self.path.exists() else 0
         return {"path": str(self.path), "scene_frames": self.poses.frames, "camera_images": self.camera_images,
                 "time_range_s": [round(self.first_time_s or 0.0, 3), round(self.last_time_s, 3)],
