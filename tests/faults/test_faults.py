@@ -93,3 +93,22 @@ def test_the_lag_is_measured_from_each_referee_change_to_each_robot():
     trace.update(9.0, "FINISHED", ["READY", "READY"])  # the match ends here: not counted
     assert trace.lags_s() == [0.0, 1.5, 1.0, math.inf, 1.0, 0.0, 1.0, 0.0]
     assert trace.summary()["state_changes_missed"] == 1 and trace.summary()["state_lag_s_max"] is None
+
+
+def test_striker_agreement_counts_playing_ticks_with_one_striker_among_a_teams_field_players():
+    from robotstadium.experiments.match_metrics import StrikerAgreement
+
+    keeper, striker, supporter = ("PLAYING", "goalkeeper", "play"), ("PLAYING", "striker", "play"), \
+        ("PLAYING", "supporter", "play")
+    agreement = StrikerAgreement(6, every_ticks=1)
+    agreement.update([keeper, striker, supporter, keeper, striker, striker])  # team 1: two strikers
+    agreement.update([keeper, supporter, supporter, keeper, striker, ("PLAYING", "supporter", "penalised")])
+    # team 0 has no striker; team 1 has one field player in play: not a sample
+    assert agreement.summary() == {"striker_agreement_share": 0.333, "two_strikers_share": 0.333,
+                                   "striker_samples": 3}
+    trace = GameStateTrace(6)
+    trace.update(0.0, "READY", [striker] * 6)  # only PLAYING ticks are sampled
+    for k in range(10):  # sampled every 10th PLAYING tick
+        trace.update(0.1 + 0.01 * k, "PLAYING", [keeper, striker, supporter, keeper, supporter, striker])
+    summary = trace.summary()
+    assert summary["striker_samples"] == 2 and summary["striker_agreement_share"] == 1.0

@@ -29,9 +29,20 @@ def ablation(
     from robotstadium.experiments import ablation as ab
     from robotstadium.experiments.options import check_batch
 
+    from robotstadium.experiments.disturbance import PROFILES
+    from robotstadium.outputs import check_file, check_folder, write_text
+    from robotstadium.seeds import check_seed
+
     check_batch(episodes, jobs, time_limit)
+    check_seed(seed)
+    check_folder(out)
+    for profile in disturb or ():
+        if profile not in PROFILES:
+            _fail(f"--disturb must be one of {', '.join(PROFILES)}; got {profile!r}")
     if readme is not None and not readme.is_file():
-        _fail(f"--readme {readme}: no such file")
+        _fail(f"--readme {readme}: {'not a regular file' if readme.exists() else 'no such file'}")
+    if readme is not None:
+        check_file(readme, "--readme")
     selected = ab.select(only)
     profiles: list[str | None] = list(disturb) if disturb else [None]
     tables, measured = [], {}
@@ -57,9 +68,9 @@ def ablation(
         " --stored" if from_stored else "")
     text = ab.section(tables, episodes, invocation)
     out.mkdir(parents=True, exist_ok=True)
-    (out / "ablation.md").write_text(text)
+    write_text(out / "ablation.md", text)
     if readme is not None:
-        readme.write_text(ab.splice(readme.read_text(), text))
+        write_text(readme, ab.splice(readme.read_text(), text))
     typer.echo(text)
     if json_out:
         typer.echo(json.dumps({"episodes_per_row": episodes, "seed": seed, "rows": measured}))

@@ -84,10 +84,13 @@ class _StateProbe:
     def __init__(self, inner=None) -> None:
         self.inner = inner
 
-    def __call__(self, player) -> tuple[object, str | None]:
-        decision = getattr(getattr(player, "player", player), "decision", None)
-        return (None if self.inner is None else self.inner(player),
-                None if decision is None else getattr(decision, "state_name", None))
+    def __call__(self, player) -> tuple[object, tuple | None]:
+        """(the inner probe's snapshot, (game state, role, game action) or None without a decision)."""
+        me = getattr(player, "player", player)
+        decision = getattr(me, "decision", None)
+        view = None if decision is None else (getattr(decision, "state_name", None), getattr(me, "role", None),
+                                                str(getattr(decision, "action", "")))
+        return None if self.inner is None else self.inner(player), view
 
 
 def state_probe(trace: bool, inner):
@@ -103,15 +106,21 @@ class GameStateTrace:
         self.robot_states: list[str | None] = [None] * robots
         self.changes: list[tuple[float, int, str]] = []  # (t, robot, state); robot -1: the referee
         self._referee: str | None = None
+        self.roles = StrikerAgreement(robots)
 
-    def update(self, time_s: float, referee_state: str, states: list[str | None]) -> None:
+    def update(self, time_s: float, referee_state: str, states: list) -> None:
+        """`states`: each robot's game state, or its (game state, role, game action), or None."""
         if referee_state != self._referee:
             self._referee = referee_state
             self.changes.append((time_s, -1, referee_state))
-        for r, state in enumerate(states):
+        views = [s if isinstance(s, tuple) or s is None else (s, None, None) for s in states]
+        for r, view in enumerate(views):
+            state = view[0] if view is not None else None
             if state is not None and state != self.robot_states[r]:
                 self.robot_states[r] = state
                 self.changes.append((time_s, r, state))
+        if referee_state == "PLAYING":
+            self.roles.update(views)
 
     def lags_s(self) -> list[float]:
         """For each referee change and each robot, the time until the robot was in the new state
@@ -134,4 +143,37 @@ class GameStateTrace:
         finite = [x for x in lags if math.isfinite(x)]
         return {"state_changes_followed": len(finite), "state_changes_missed": len(lags) - len(finite),
                 "state_lag_s_max": round(max(lags), 2) if lags and all(math.isfinite(x) for x in lags) else None,
-                "state_lag_s_median": round(float(np.median(finite)), 2) if finite else None}
+                "state_lag_s_median": round(float(np.median(finite)), 2) if finite else None, **self.roles.summary()}
+
+
+class StrikerAgreement:
+    """Whether a team's field players agree on one striker (team_roles.py: agreed over team
+    messages): of the PLAYING ticks on which a team has two or more field players in play, the
+    share with exactly one striker among them. Lost team messages show here as two strikers (each
+    robot plays alone when it hears nobody) or none."""
+
+    FIELD_ROLES = ("striker", "supporter")
+
+    def __init__(self, robots: int, every_ticks: int = 10) -> None:
+        self.per_team = max(1, robots // 2)
+        self.samples = self.agreed = self.two_or_more = 0
+        self.every_ticks, self._tick = every_ticks, 0
+
+    def update(self, views: list) -> None:
+        self._tick += 1
+        if self._tick % self.every_ticks:
+            return
+        for first in range(0, len(views), self.per_team):
+            playing = [v[1] for v in views[first:first + self.per_team]
+                       if v is not None and v[1] in self.FIELD_ROLES and v[2] == "play"]
+            if len(playing) < 2:
+                continue
+            strikers = playing.count("striker")
+            self.samples += 1
+            self.agreed += strikers == 1
+            self.two_or_more += strikers >= 2
+
+    def summary(self) -> dict:
+        n = self.samples
+        return {"striker_agreement_share": round(self.agreed / n, 3) if n else None,
+                "two_strikers_share": round(self.two_or_more / n, 3) if n else None, "striker_samples": n}

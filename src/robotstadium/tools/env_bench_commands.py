@@ -11,6 +11,7 @@ import math
 import typer
 
 from robotstadium.errors import fail, report_bad_input_in
+from robotstadium.seeds import check_seed
 
 
 def env_bench(
@@ -41,6 +42,7 @@ def env_bench(
         fail(f"--episodes must be in [1, 10000], got {episodes}")
     if not 1 <= jobs <= 64:
         fail(f"--jobs must be in [1, 64], got {jobs}")
+    check_seed(seed)
     result = run_env_bench(chosen, steps, episodes, seed, jobs, log=lambda line: typer.echo(line, err=True))
     clean = {k: (None if isinstance(v, float) and not math.isfinite(v) else v) for k, v in result.items()}
     if not json_out:

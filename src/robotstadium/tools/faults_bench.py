@@ -2,7 +2,9 @@
 
 For each fault, seeded episodes (the same seeds as the fault-free run, undisturbed) give its goal
 rate and the ratio to the fault-free rate; a short match (every robot's game state traced) gives
-how late the slowest robot followed a GameController state change, and how many it missed.
+how late the slowest robot followed a GameController state change, how many it missed, and how
+often a team's field players agreed on one striker (what lost team messages break; the episode
+has no teammates, so a packet-only fault has no episode goal rate: the match's figures stand for it).
 """
 
 from __future__ import annotations
@@ -114,6 +116,10 @@ def figures(names, outcomes: dict[str, list[dict]], matches: dict[str, dict], cf
             out[f"{n}_state_changes_missed"] = m["state_changes_missed"]
             out[f"{n}_state_changes_followed"] = m["state_changes_followed"]
             out[f"{n}_match_goals"] = sum(m["score"])
+            out[f"{n}_striker_agreement_share"] = m.get("striker_agreement_share")
+            base = matches.get(BASELINE, {}).get("striker_agreement_share")
+            if n != BASELINE and base and m.get("striker_agreement_share") is not None:
+                out[f"{n}_striker_agreement_ratio"] = round(m["striker_agreement_share"] / base, 3)
     return out
 
 

@@ -34,7 +34,10 @@ def faults_bench(
         _fail(f"--time-limit must be in (0, 3600], got {time_limit}")
     if not (math.isfinite(half_s) and 1 <= half_s <= 3600):
         _fail(f"--half-s must be in [1, 3600], got {half_s}")
-    chosen = tuple(f.strip() for f in faults.split(",") if f.strip()) or tuple(BENCH_FAULTS)
+    chosen = tuple(f.strip() for f in faults.split(",") if f.strip())
+    if faults.strip() and not chosen:
+        _fail(f"--faults {faults!r} names no fault (known: {', '.join(BENCH_FAULTS)})")
+    chosen = chosen or tuple(BENCH_FAULTS)
     unknown = [f for f in chosen if f not in BENCH_FAULTS]
     if unknown:
         _fail(f"--faults: unknown {', '.join(unknown)} (known: {', '.join(BENCH_FAULTS)})")

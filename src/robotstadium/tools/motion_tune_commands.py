@@ -21,6 +21,7 @@ def motion_tune(
     iterations: int = typer.Option(25, "--iterations", help="CMA-ES generations"),
     seed: int = typer.Option(9, "--seed", help="the starts' seed (keep it apart from the bench's 0)"),
     out: Path = typer.Option(Path("runs/motion-tune"), "--out", help="folder for the tuned motion file"),
+    overwrite: bool = typer.Option(False, "--overwrite", help="OUT/MOTION.json may exist: replace it"),
     as_json: bool = typer.Option(False, "--json", help="print the costs as one JSON object on the last line"),
 ) -> None:
     """Tune a get-up's keyframes from seeded lying starts; the result goes to OUT/MOTION.json."""
@@ -32,8 +33,11 @@ def motion_tune(
         fail(f"--iterations must be 1..1000, got {iterations}")
     if not 0 <= seed < 2**31:
         fail(f"--seed must be 0..2^31-1, got {seed}")
-    if out.exists() and not out.is_dir():
-        fail(f"--out {out} is a file, not a folder")
+    from robotstadium.outputs import check_folder, write_text
+
+    check_folder(out)
+    if (out / f"{motion}.json").exists() and not overwrite:
+        fail(f"--out {out} already holds {motion}.json; give --overwrite to replace it, or another folder")
     from robotstadium.motion.keyframes import MOTIONS_DIR, load_motion
     from robotstadium.stadium.simulation import Simulation, StadiumConfig
     from robotstadium.tools.motion_tuning import collect_starts, motion_to_dict, tune
@@ -52,7 +56,7 @@ def motion_tune(
         fail(str(error))
     out.mkdir(parents=True, exist_ok=True)
     path = out / f"{motion}.json"
-    path.write_text(json.dumps(motion_to_dict(best, raw.get("description", "")), indent=1) + "\n")
+    write_text(path, json.dumps(motion_to_dict(best, raw.get("description", "")), indent=1) + "\n")
     result = {"motion": motion, "starts": len(lying), "iterations": iterations, "seed": seed,
               "cost_s_before": round(base_cost, 3), "cost_s_after": round(cost, 3),
               "duration_s_before": round(load_motion(motion).duration_s, 3), "duration_s_after": round(best.duration_s, 3),
