@@ -72,7 +72,7 @@ def replay(
     try:
         info = check_recording(file)
     except NotARecording as exc:
-        _fail(str(exc))
+        _fail(f"FILE {exc}")
     if not web and has_display():
         typer.echo(f"opening {file} ({info['chunks']} chunks) in Rerun's viewer")
         code = subprocess.call(rerun_program() + [str(file)])

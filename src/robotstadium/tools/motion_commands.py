@@ -106,7 +106,7 @@ def motion_bench(
     chosen = [s.strip() for s in sections.split(",") if s.strip()]
     unknown = [s for s in chosen if s not in BENCH_SECTIONS]
     if unknown or not chosen:
-        typer.echo(f"error: unknown section(s) {unknown or sections!r}; known: {', '.join(BENCH_SECTIONS)}", err=True)
+        typer.echo(f"error: --sections: unknown section(s) {unknown or sections!r}; known: {', '.join(BENCH_SECTIONS)}", err=True)
         raise typer.Exit(2)
     prepare_folder(out, overwrite=overwrite)
 

@@ -101,7 +101,7 @@ def perception_bench_command(
     try:
         colour_table = ct.load_table(table) if table is not None else ct.load_default_table()
     except ct.ColourTableError as exc:
-        _error(str(exc))
+        _error(f"--table {table}: {exc}")
     prepare_folder(out, overwrite=overwrite)
     progress, advance = _progress(samples + walks, "perception bench")
     config = bench.BenchConfig(samples=samples, seed=seed, pictures=pictures, walks=walks, pixel_noise_std=pixel_noise,
@@ -144,6 +144,11 @@ def perception_view_command(
     out = check_folder(out or default_folder("perception-view"))
     if camera not in nao.CAMERA_NAMES:
         _error(f"--camera must be one of {', '.join(nao.CAMERA_NAMES)}, got {camera!r}")
+    given = {"--x": x, "--y": y, "--theta-deg": theta_deg, "--ball-x": ball_x, "--ball-y": ball_y,
+             "--yaw-deg": yaw_deg, "--pitch-deg": pitch_deg}
+    for option, value in given.items():
+        if not math.isfinite(value):
+            _error(f"{option} must be a finite number, got {value}")
     q = STAND_POSE_RAD.copy()
     q[nao.JOINT_INDEX["HeadYaw"]], q[nao.JOINT_INDEX["HeadPitch"]] = math.radians(yaw_deg), math.radians(pitch_deg)
     bad = (q < nao.JOINT_LOWER_RAD) | (q > nao.JOINT_UPPER_RAD)
@@ -156,7 +161,7 @@ def perception_view_command(
     try:
         sim.reset(seed=0, placements=[Placement(x, y, math.radians(theta_deg))], ball_xy_m=(ball_x, ball_y), joint_angles_rad=q)
     except ValueError as exc:
-        _error(str(exc))
+        _error(f"--x {x}, --y {y}, --theta-deg {theta_deg}, --ball-x {ball_x}, --ball-y {ball_y}: {exc}")
     prepare_folder(out, overwrite=overwrite)
     me = sim.truth().robots[0]
     image = CameraImage(camera, sim.render_camera(0, camera), 0.0, q)
