@@ -112,3 +112,15 @@ def test_striker_agreement_counts_playing_ticks_with_one_striker_among_a_teams_f
         trace.update(0.1 + 0.01 * k, "PLAYING", [keeper, striker, supporter, keeper, supporter, striker])
     summary = trace.summary()
     assert summary["striker_samples"] == 2 and summary["striker_agreement_share"] == 1.0
+
+
+def test_a_state_no_packet_carried_is_counted_apart_not_as_missed():
+    trace = GameStateTrace(2)
+    trace.update(0.0, "INITIAL", ["INITIAL", "INITIAL"], broadcast_state="INITIAL")
+    trace.update(1.0, "READY", ["READY", "READY"], broadcast_state="READY")
+    trace.update(2.0, "PLAYING", ["READY", "READY"], broadcast_state="READY")  # gone before its packet
+    trace.update(2.2, "READY", ["READY", "READY"], broadcast_state="READY")  # e.g. the half ended
+    trace.update(3.0, "SET", ["SET", "SET"], broadcast_state="SET")
+    summary = trace.summary()
+    assert trace.not_broadcast() == [2] and summary["state_changes_not_broadcast"] == 1
+    assert summary["state_changes_missed"] == 0 and trace.lags_s() == [0.0, 0.0, 0.0, 0.0, 0.0, 0.0]

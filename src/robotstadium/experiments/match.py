@@ -197,7 +197,9 @@ def run_match(cfg: MatchConfig, on_tick: Callable[[float, list[int]], None] | No
             written_events = len(referee.events)
             minds = brains.minds
             if states is not None:
-                states.update(sim.time_s, GameState(referee.state).name, [s for _, s in minds])
+                states.update(sim.time_s, GameState(referee.state).name, [s for _, s in minds],
+                              broadcast_state=None if referee.last_packet_state is None or gc is not None
+                              else GameState(referee.last_packet_state).name)
                 minds = [m for m, _ in minds]
             watch.tick(sim, referee, frames, minds)
             spent["players"] += t1 - t0

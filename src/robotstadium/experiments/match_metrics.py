@@ -107,12 +107,21 @@ class GameStateTrace:
         self.changes: list[tuple[float, int, str]] = []  # (t, robot, state); robot -1: the referee
         self._referee: str | None = None
         self.roles = StrikerAgreement(robots)
+        #: the referee changes (their index among the referee's) some packet carried; None: not known
+        self.broadcast: set[int] | None = None
+        self._referee_changes = 0
 
-    def update(self, time_s: float, referee_state: str, states: list) -> None:
-        """`states`: each robot's game state, or its (game state, role, game action), or None."""
+    def update(self, time_s: float, referee_state: str, states: list, broadcast_state: str | None = None) -> None:
+        """`states`: each robot's game state, or its (game state, role, game action), or None;
+        `broadcast_state`: what the referee's last packet said (None: not known)."""
         if referee_state != self._referee:
             self._referee = referee_state
+            self._referee_changes += 1
             self.changes.append((time_s, -1, referee_state))
+        if broadcast_state is not None:
+            self.broadcast = self.broadcast if self.broadcast is not None else set()
+            if broadcast_state == referee_state:
+                self.broadcast.add(self._referee_changes - 1)
         views = [s if isinstance(s, tuple) or s is None else (s, None, None) for s in states]
         for r, view in enumerate(views):
             state = view[0] if view is not None else None
@@ -122,18 +131,31 @@ class GameStateTrace:
         if referee_state == "PLAYING":
             self.roles.update(views)
 
+    def not_broadcast(self) -> list[int]:
+        """The referee changes no packet carried (the referee left the state before its next
+        packet, as the real GameController's 500 ms sender would): no robot can follow them."""
+        count = self._referee_changes - (1 if self._referee == "FINISHED" else 0)
+        return [] if self.broadcast is None else [k for k in range(1, count) if k not in self.broadcast]
+
     def lags_s(self) -> list[float]:
-        """For each referee change and each robot, the time until the robot was in the new state
-        (it may come after the referee moved on: a short SET is still followed late), inf if it
-        never was before the referee returned to that state."""
+        """For each referee change a packet carried and each robot, the time until the robot was
+        in the new state (it may come after the referee moved on: a short SET is still followed
+        late), inf if it never was before the referee returned to that state."""
         referee = [(t, s) for t, r, s in self.changes if r < 0]
         if referee and referee[-1][1] == "FINISHED":
             referee = referee[:-1]  # the match stops at its final whistle: no robot can follow it
         robots = sorted({r for _, r, _ in self.changes if r >= 0})
+        unheard = set(self.not_broadcast())
         lags = []
         for k, (t0, state) in enumerate(referee[1:], start=1):
+            if k in unheard:
+                continue
             t_again = next((t for t, s in referee[k + 1:] if s == state), math.inf)
             for robot in robots:
+                before = [s for t, r, s in self.changes if r == robot and t < t0]
+                if before and before[-1] == state:  # already there (it never heard the state between)
+                    lags.append(0.0)
+                    continue
                 hit = next((t for t, r, s in self.changes if r == robot and s == state and t0 <= t < t_again), None)
                 lags.append(math.inf if hit is None else hit - t0)
         return lags
@@ -143,7 +165,8 @@ class GameStateTrace:
         finite = [x for x in lags if math.isfinite(x)]
         return {"state_changes_followed": len(finite), "state_changes_missed": len(lags) - len(finite),
                 "state_lag_s_max": round(max(lags), 2) if lags and all(math.isfinite(x) for x in lags) else None,
-                "state_lag_s_median": round(float(np.median(finite)), 2) if finite else None, **self.roles.summary()}
+                "state_lag_s_median": round(float(np.median(finite)), 2) if finite else None,
+                "state_changes_not_broadcast": len(self.not_broadcast()), **self.roles.summary()}
 
 
 class StrikerAgreement:

@@ -84,6 +84,10 @@ class Referee:
         self.finished = False
         #: False when a real GameController broadcasts instead (this referee then only commands it)
         self.broadcast = True
+        #: the state the last packet broadcast carried (None before the first): a state the referee
+        #: leaves before its next packet (e.g. a kick-off with 0.1 s of the half left) reaches no robot
+        self.last_packet_state: int | None = None
+        self.packets_sent = 0
         self._now_s = 0.0
         self.returns_received = 0
         self.return_decoder = PacketDecoder(decode_return_data)
@@ -325,5 +329,7 @@ class Referee:
             return
         self._next_packet_s = t + self.config.packet_interval_s
         data = self.packet(t)
+        self.packets_sent += 1
+        self.last_packet_state = self.state
         for r in range(sim.robot_count):
             sim.deliver(r, data)
