@@ -66,4 +66,4 @@ def test_perception_view_writes_the_picture_and_percepts(runner, tmp_path):
     assert [(p["colour"], p["side"]) for p in percepts["posts"]] == [("yellow", "left"), ("yellow", "right")]
     assert (tmp_path / "perception.png").stat().st_size > 0
     bad = runner.invoke(cli.app, ["perception-view", "--out", str(tmp_path), "--x", "9"])
-    assert bad.exit_code == 2 and "error: placement" in bad.stderr
+    assert bad.exit_code == 2 and "--x 9.0" in bad.stderr and "placement (9.00, 0.00) m is outside" in bad.stderr
