@@ -10,6 +10,7 @@ from typing import Optional
 
 import typer
 
+from robotstadium.config.files import Flag
 from robotstadium.config.options import (
     CONFIG_OPTION, OVERWRITE_OPTION, SET_OPTION, ConfigFile, Sets, effective, write_config,
 )
@@ -71,9 +72,10 @@ def match(
     from robotstadium.player_interface import PlayerContext
 
     configuration = effective(config_file, sets, {
-        "match.half_s": half_s, "match.seed": seed, "match.players_per_team": players_per_team,
-        "match.camera_fps": camera_fps, "match.brain_processes": brain_processes, "match.team_a": team_a,
-        "match.team_b": team_b})
+        "match.half_s": Flag("--half-s", half_s), "match.seed": Flag("--seed", seed),
+        "match.players_per_team": Flag("--players-per-team", players_per_team),
+        "match.camera_fps": Flag("--camera-fps", camera_fps), "match.brain_processes": Flag("--brain-processes", brain_processes),
+        "match.team_a": Flag("--team-a", team_a), "match.team_b": Flag("--team-b", team_b)})
     m = configuration.match
     half_s, players_per_team, brain_processes = m.half_s, m.players_per_team, m.brain_processes
     if brain_processes is None:

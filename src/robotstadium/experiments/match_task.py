@@ -105,7 +105,10 @@ class MatchTask:
         self.written_events = len(referee.events)
         minds = self.brains.minds
         if self.states is not None:
-            self.states.update(sim.time_s, GameState(referee.state).name, [s for _, s in minds])
+            broadcast = (None if referee.last_packet_state is None or self.gc is not None
+                         else GameState(referee.last_packet_state).name)
+            self.states.update(sim.time_s, GameState(referee.state).name, [s for _, s in minds],
+                               broadcast_state=broadcast)
             minds = [m for m, _ in minds]
         self.watch.tick(sim, referee, frames, minds)
         return False
