@@ -147,8 +147,10 @@ class TeamPlayer(Player):
     # --- the top layer -------------------------------------------------------------------------
     def decide(self, frame: SensorFrame, inputs: BehaviorInputs) -> MotionRequest:
         self._walk_target = None
+        self._know_robots(frame.time_s, inputs)
+        inputs = replace(inputs, robots=tuple((o.x_m, o.y_m, o.teammate) for o in self.obstacles))
         request = self._decide(frame, inputs)
-        request = self._around_robots(frame.time_s, inputs, request)
+        request = self._around_robots(inputs, request)
         return self._glance(frame.time_s, inputs, request)
 
     def _glance(self, t: float, inputs: BehaviorInputs, request: MotionRequest) -> MotionRequest:
@@ -164,21 +166,26 @@ class TeamPlayer(Player):
         head = self.glance.head(t, inputs.pose, allowed)
         return request if head is None else replace(request, head=head)
 
-    def _around_robots(self, t: float, inputs: BehaviorInputs, request: MotionRequest) -> MotionRequest:
-        """Every walk bent round the robots we see or are told of (the world model's robots)."""
+    def _know_robots(self, t: float, inputs: BehaviorInputs) -> None:
+        """The world model's robots: those we see, and our teammates where they say they are."""
         self.robot_map.see(inputs.percepts, inputs.pose)
         told = {p: (m.pose_x_m, m.pose_y_m, t) for p, m in self.mates.heard_from(t).items() if m.pose_valid}
         self.obstacles = self.robot_map.obstacles(t, told)
+
+    def _around_robots(self, inputs: BehaviorInputs, request: MotionRequest) -> MotionRequest:
+        """Every walk bent round the robots we know of; near the ball only round teammates (an
+        opponent there is contested, a teammate walked into is a fall for nothing)."""
         if request.kind != "walk":
             return request
         target = self._walk_target
         ball = inputs.ball
+        obstacles = self.obstacles
         if target is None and ball.valid:  # the automaton walks to the ball
             if math.hypot(ball.x_m - inputs.pose.x_m, ball.y_m - inputs.pose.y_m) < self.team_config.contest_ball_within_m:
-                return request
+                obstacles = tuple(o for o in obstacles if o.teammate)
             target = (ball.x_m, ball.y_m)
         velocity = (request.vx_mps, request.vy_mps, request.vtheta_radps)
-        bent, blocked = avoid(velocity, inputs.pose, [(o.x_m, o.y_m) for o in self.obstacles], target, self.team_config.avoid)
+        bent, blocked = avoid(velocity, inputs.pose, [(o.x_m, o.y_m) for o in obstacles], target, self.team_config.avoid)
         return replace(request, vx_mps=bent[0], vy_mps=bent[1], vtheta_radps=bent[2]) if blocked else request
 
     def _decide(self, frame: SensorFrame, inputs: BehaviorInputs) -> MotionRequest:

@@ -53,3 +53,20 @@ def test_a_teammates_report_replaces_the_robot_of_our_colour_seen_near_it():
     rm2 = RobotMap("cyan")
     rm2.see(_seen(0.0, (1.0, 0.0, "magenta")), bad_pose)
     assert rm2.obstacles(0.1) == ()
+
+
+def test_near_the_ball_the_striker_contests_an_opponent_but_walks_round_a_teammate():
+    from robotstadium.behavior.inputs import BehaviorInputs
+    from robotstadium.localization.robot_map import RobotObstacle
+    from robotstadium.representations import BallEstimate, MotionRequest, MotionStatus
+    from robotstadium.team_player import TeamPlayer, TeamPlayerConfig
+
+    player = TeamPlayer(TeamPlayerConfig(team_number=11, player_number=2, team_index=0))
+    ball = BallEstimate(0.4, 0.0, 0.0, 0.0, 0.05, 0.0, True)  # within contest_ball_within_m, straight ahead
+    inputs = BehaviorInputs(0.0, None, POSE, ball, MotionStatus("walk", False))
+    walk = MotionRequest("walk", vx_mps=0.15, request_id=1)
+    for teammate, bent in ((False, False), (True, True)):
+        player.obstacles = (RobotObstacle(0.3, 0.05, teammate, "seen", 0.0),)
+        out = player._around_robots(inputs, walk)
+        assert (out != walk) is bent, teammate
+    assert out.vx_mps < walk.vx_mps and out.vy_mps < 0.0  # slowed, and stepped away from the teammate

@@ -20,7 +20,8 @@ from robotstadium.behavior.field_player_guards import (ball_cause, ball_seen_in_
                                                        stood_up_cause)
 from robotstadium.behavior.geometry import field_to_robot
 from robotstadium.behavior.goalkeeper_config import (DEFAULT_GOALKEEPER, GoalkeeperConfig, field_sign, guard_spot,
-                                                     in_goal_area, own_colour, predict_crossing)
+                                                     in_goal_area, own_colour, predict_crossing,
+                                                     spot_clear_of_robots)
 from robotstadium.behavior.goalkeeper_table import GOALKEEPER_TABLE
 from robotstadium.behavior.inputs import BehaviorInputs
 from robotstadium.behavior.kick_approach import kick_request, step_to_kick, walk
@@ -109,6 +110,8 @@ def enter(state: str, event: str | None, s: Situation, m: BehaviorMemory, c: Goa
     m.start_phase({"G1": "sweep", "G2": "guard", "G3": "block", "G4": "approach", "G5": "get_up"}[state], s.time_s)
     if state == "G1":
         m.sweep_target, m.pass_started_s = c.common.sweep_positions_per_pass, s.time_s
+    elif state == "G2":
+        m.settled = False
     elif state == "G4":
         m.kick_style, m.kick_side_sign, m.positioned_since_s, m.settled = "forward", 0.0, None, False
         m.fine_request_id = -1
@@ -116,11 +119,33 @@ def enter(state: str, event: str | None, s: Situation, m: BehaviorMemory, c: Goa
 
 
 def _walk_to(s: Situation, spot: tuple[float, float], face: float, c: GoalkeeperConfig, look, m) -> MotionRequest:
+    """To the spot without turning, then a turn in place to `face` (sideways steps while turning
+    topple the walk); once standing there, only a spot or a ball moved beyond the hysteresis
+    starts the walk again (a start from a standstill is the walk's riskiest moment)."""
     target = field_to_robot(s.pose, *spot)
-    if math.hypot(*target) < c.position_deadband_m and abs(face) < c.face_ball_deadband_rad:
+    distance = math.hypot(*target)
+    if m.settled and distance < c.reposition_beyond_m and abs(face) < c.reface_beyond_rad:
         return MotionRequest("stand", head=look, request_id=m.request_id)
-    vx, vy, vth = walk_velocities(target, face, c.common.walk)
-    return walk(s, m, vx, vy, vth, look, c.common.walk)
+    if distance < c.position_deadband_m and abs(face) < c.face_ball_deadband_rad:
+        m.settled = True
+        return MotionRequest("stand", head=look, request_id=m.request_id)
+    m.settled = False
+    w = c.common.walk
+    if distance > w.face_target_beyond_m:
+        vx, vy, vth = walk_velocities(target, None, w)  # far: face the spot and walk forwards
+    elif distance > c.position_deadband_m:
+        vx, vy, vth = walk_velocities(target, 0.0, w)  # near: step there, keeping the heading
+        vth = 0.0
+    else:
+        vx, vy = 0.0, 0.0
+        vth = max(-w.max_vtheta_radps, min(w.max_vtheta_radps, w.turn_gain_per_s * face))
+    previous = m.walk_command if m.walk_command is not None and m.walk_request_id == m.request_id else (0.0, 0.0, 0.0)
+    if distance <= w.face_target_beyond_m:  # the walk ramps: one motion has stopped before the other starts
+        if vth != 0.0 and math.hypot(*previous[:2]) > 1e-9:
+            vth = 0.0
+        elif previous[2] != 0.0 and math.hypot(vx, vy) > 0.0:
+            vx = vy = 0.0
+    return walk(s, m, vx, vy, vth, look, w)
 
 
 def _act_g1(s: Situation, m: BehaviorMemory, c: GoalkeeperConfig, field: FieldConfig) -> MotionRequest:
@@ -133,7 +158,9 @@ def _act_g1(s: Situation, m: BehaviorMemory, c: GoalkeeperConfig, field: FieldCo
 
 def _act_g2(s: Situation, m: BehaviorMemory, c: GoalkeeperConfig, field: FieldConfig, look) -> MotionRequest:
     face = math.atan2(s.ball_rel[1], s.ball_rel[0])
-    return _walk_to(s, guard_spot(s.ball_field, field, own_colour(s.attack_colour), c), face, c, look, m)
+    own = own_colour(s.attack_colour)
+    spot = spot_clear_of_robots(guard_spot(s.ball_field, field, own, c), s.robots, field, own, c)
+    return _walk_to(s, spot, face, c, look, m)
 
 
 def _act_g3(s: Situation, m: BehaviorMemory, c: GoalkeeperConfig, field: FieldConfig, look) -> MotionRequest:

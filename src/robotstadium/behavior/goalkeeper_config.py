@@ -16,6 +16,11 @@ class GoalkeeperConfig:
     line_margin_m: float = 0.10  # keep this far inside the goal area's edges
     position_deadband_m: float = 0.05  # nearer the guard spot than this: stand still
     face_ball_deadband_rad: float = math.radians(10.0)
+    #: standing on its spot, the keeper walks again only when the spot moved this far or the
+    #: ball this far round (the deadbands above without hysteresis made it start a walk every
+    #: few seconds, and it fell on its spot with nobody near)
+    reposition_beyond_m: float = 0.15
+    reface_beyond_rad: float = math.radians(25.0)
     shot_speed_mps: float = 0.35  # slower than this towards the goal: not a shot
     shot_horizon_s: float = 3.0  # a shot crossing the goal line later than this is not urgent
     shot_margin_m: float = 0.25  # a shot this far outside a post still counts
@@ -27,6 +32,8 @@ class GoalkeeperConfig:
     area_entry_margin_m: float = 0.10  # the ball this far outside the area counts as inside
     area_exit_margin_m: float = 0.40  # cleared when it is this far outside
     ball_lost_s: float = 4.0
+    #: a robot nearer the guard spot than this stands on it: the keeper takes another spot
+    robot_clearance_m: float = 0.40
     #: without a world-model pose the keeper assumes it started on its guard spot, facing the field
     assume_start_on_guard_spot: bool = True
     #: sweeps, head tracking, kick stance and walk gains are the field player's
@@ -68,6 +75,30 @@ def guard_spot(ball: Point | None, field: FieldConfig, own: GoalColour, c: Goalk
     x = min(max(x, min(near, far)), max(near, far))
     y_max = field.post_centre_y_m
     return (x, min(max(y, -y_max), y_max))
+
+
+def spot_clear_of_robots(spot: Point, robots, field: FieldConfig, own: GoalColour, c: GoalkeeperConfig) -> Point:
+    """The guard spot, or one free of robots (field frame (x, y, teammate)): first back along the
+    line to the goal (still between ball and goal), else sideways along the area, away from the
+    robot. Walking onto a robot's spot is a collision, with an opponent a pushing foul."""
+    def free(p: Point) -> bool:
+        return all(math.hypot(x - p[0], y - p[1]) >= c.robot_clearance_m for x, y, _ in robots)
+
+    if free(spot):
+        return spot
+    near_x = field.goal_x_m(own) + field_sign(own) * c.line_margin_m
+    for k in range(1, 5):  # a quarter of the way back at a time, to the line's margin
+        u = k / 4
+        back = (spot[0] + (near_x - spot[0]) * u, spot[1] * (1.0 - 0.5 * u))
+        if free(back):
+            return back
+    x, y = spot
+    y_max = field.goal_area_width_m / 2 - c.line_margin_m
+    for rx, ry, _ in robots:
+        if math.hypot(rx - x, ry - y) < c.robot_clearance_m:
+            side = 1.0 if ry <= y else -1.0
+            y = min(max(ry + side * c.robot_clearance_m, -y_max), y_max)
+    return x, y
 
 
 def predict_crossing(ball: Point, velocity: tuple[float, float], line_x_m: float,

@@ -24,6 +24,8 @@ class BehaviorInputs:
     ball: BallEstimate  # field frame; may be invalid
     motion: MotionStatus
     attack_colour: GoalColour = "yellow"
+    #: the other robots the world model knows (field frame: (x, y, teammate)); empty without one
+    robots: tuple[tuple[float, float, bool], ...] = ()
 
 
 @dataclass(frozen=True)

@@ -99,6 +99,7 @@ class Situation:
     frame_arrived: bool
     frame_time_s: float | None  # when this tick's image was taken
     posts_seen: tuple[GoalPostPercept, ...]  # of the attacked goal, in this tick's frame
+    robots: tuple[tuple[float, float, bool], ...] = ()  # BehaviorInputs.robots
 
     @property
     def fallen(self) -> bool:
@@ -252,4 +253,5 @@ def observe(inputs: BehaviorInputs, memory: BehaviorMemory, state: str, entered_
         ball_camera=inputs.percepts.camera if percept is not None else None,
         frame_arrived=inputs.percepts is not None,
         frame_time_s=inputs.percepts.time_s if inputs.percepts is not None else None, posts_seen=posts,
+        robots=inputs.robots,
     )
