@@ -212,18 +212,41 @@ def test_touch_line_spots_are_in_the_own_half_and_the_removal_spot_outside_the_f
         team_setup.start_spot(4, 1, True)
 
 
+def _walked(player, pose, target, heading, seconds=3.0, dt=0.02):
+    """The layer's request to go to `target` after walking there for `seconds` (its walks ramp up)."""
+    for _ in range(int(seconds / dt)):
+        player._now_s += dt
+        request = player._mine(player._go_to(pose, target, heading))
+    return request
+
+
 def test_walking_to_a_spot_turns_first_then_walks_straight_then_turns_on_the_spot():
     player = _player()
-    behind = player._go_to(RobotPose(0.0, 0.0, math.pi, 0.1, 0.1, True), (2.0, 0.0), 0.0)
+    behind = _walked(player, RobotPose(0.0, 0.0, math.pi, 0.1, 0.1, True), (2.0, 0.0), 0.0)
     assert behind.kind == "walk" and behind.vx_mps == 0.0 and behind.vy_mps == 0.0 and behind.vtheta_radps != 0.0
-    ahead = player._go_to(RobotPose(0.0, 0.0, 0.05, 0.1, 0.1, True), (2.0, 0.0), 0.0)
+    ahead = _walked(player, RobotPose(0.0, 0.0, 0.05, 0.1, 0.1, True), (2.0, 0.0), 0.0)
     assert ahead.vx_mps > 0.1 and ahead.vtheta_radps == 0.0  # small errors are left to the walk
-    on_spot = player._go_to(RobotPose(2.0, 0.0, 1.0, 0.1, 0.1, True), (2.0, 0.0), 0.0)
+    on_spot = _walked(player, RobotPose(2.0, 0.0, 1.0, 0.1, 0.1, True), (2.0, 0.0), 0.0)
     assert on_spot.vx_mps == on_spot.vy_mps == 0.0 and on_spot.vtheta_radps < 0.0
     there = player._go_to(RobotPose(2.05, 0.0, 0.1, 0.1, 0.1, True), (2.0, 0.0), 0.0)
     assert there.kind == "stand"
     assert player._go_to(RobotPose(2.2, 0.0, 0.1, 0.1, 0.1, True), (2.0, 0.0), 0.0).kind == "stand"  # no dithering
     assert player._go_to(RobotPose(0.0, 0.0, 0.0), (2.0, 0.0), 0.0).kind == "stand"  # lost: look around
+
+
+def test_the_layers_walks_ramp_up_from_a_standstill_and_wait_for_a_kick_to_settle():
+    player, w = _player(), TeamPlayerConfig(11, 2, 0).walk
+    pose = RobotPose(0.0, 0.0, math.pi, 0.1, 0.1, True)  # the spot behind: a turn at the full rate is wanted
+    speeds = []
+    for _ in range(40):
+        player._now_s += 0.02
+        speeds.append(player._mine(player._go_to(pose, (2.0, 0.0), 0.0)).vtheta_radps)
+    assert speeds[0] == 0.0 and abs(speeds[-1]) == w.max_vtheta_radps
+    assert all(abs(b - a) <= w.angular_accel_radps2 * 0.02 + 1e-9 for a, b in zip(speeds, speeds[1:]))
+    player._settle_until_s = player._now_s + 1.0  # a kick has just ended
+    assert player._mine(player._go_to(pose, (2.0, 0.0), 0.0)).kind == "stand"
+    player._now_s += 1.01
+    assert player._mine(player._go_to(pose, (2.0, 0.0), 0.0)).vtheta_radps == 0.0  # from a standstill again
 
 
 def test_a_robot_lifted_upright_from_its_fall_posture_gets_its_motion_back():

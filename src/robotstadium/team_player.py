@@ -125,6 +125,9 @@ class TeamPlayer(Player):
         self.robot_map = RobotMap("cyan" if c.team_index == 0 else "magenta")
         self.obstacles: tuple = ()
         self._walk_target: tuple[float, float] | None = None
+        self._now_s = 0.0
+        self._layer_walk: tuple[float, float, float, float] | None = None  # (vx, vy, vtheta, time) last sent
+        self._settle_until_s = -math.inf  # no walk of the layer's own before a kick or a get-up has settled
         self.glance = HeadGlance(self.field, c.glance)
         if c.start_pose is not None:
             self._put_at(c.start_pose)
@@ -147,6 +150,10 @@ class TeamPlayer(Player):
     # --- the top layer -------------------------------------------------------------------------
     def decide(self, frame: SensorFrame, inputs: BehaviorInputs) -> MotionRequest:
         self._walk_target = None
+        self._now_s = frame.time_s
+        if inputs.motion.motion.startswith(("kick", "get_up")):
+            settle_s = self.settings.role_config("field_player").settle_after_motion_s
+            self._settle_until_s = frame.time_s + settle_s
         self._know_robots(frame.time_s, inputs)
         inputs = replace(inputs, robots=tuple((o.x_m, o.y_m, o.teammate) for o in self.obstacles))
         request = self._decide(frame, inputs)
@@ -316,6 +323,23 @@ class TeamPlayer(Player):
             vx, vy, vth = walk_velocities(rel, 0.0, w)  # the last steps without turning
         else:  # on the spot: turn in place (sideways steps while turning topple the walk)
             vx, vy, vth = 0.0, 0.0, max(-w.max_vtheta_radps, min(w.max_vtheta_radps, w.turn_gain_per_s * turn))
+        return self._ramped_walk(vx, vy, vth)
+
+    def _ramped_walk(self, vx: float, vy: float, vth: float) -> MotionRequest:
+        """The layer's walks start and change speed as gently as the automata's (kick_approach.walk),
+        and wait for a kick or a get-up to settle: a full-rate turn from a standstill, or just
+        after a kick, toppled the supporter with nobody near."""
+        t, w = self._now_s, self.team_config.walk
+        if t < self._settle_until_s:
+            self._layer_walk = None
+            return self._stand(head=HeadRequest("sweep", pitch_rad=0.3))
+        last = self._last_sent
+        walking = self._layer_walk is not None and self._last_was_mine and last is not None and last.kind == "walk"
+        px, py, pth, pt = self._layer_walk if walking else (0.0, 0.0, 0.0, t)
+        linear, angular = w.accel_mps2 * (t - pt), w.angular_accel_radps2 * (t - pt)
+        vx, vy = (min(max(v, p - linear), p + linear) for v, p in ((vx, px), (vy, py)))
+        vth = min(max(vth, pth - angular), pth + angular)
+        self._layer_walk = (vx, vy, vth, t)
         return MotionRequest("walk", vx_mps=vx, vy_mps=vy, vtheta_radps=vth, head=HeadRequest("sweep", pitch_rad=0.3))
 
     def _near(self, pose: RobotPose, xy: tuple[float, float], radius_m: float) -> bool:
