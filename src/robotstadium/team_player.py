@@ -126,6 +126,9 @@ class TeamPlayer(Player):
         self.robot_map = RobotMap("cyan" if c.team_index == 0 else "magenta")
         self.obstacles: tuple = ()
         self._walk_target: tuple[float, float] | None = None
+        self._now_s = 0.0
+        self._layer_walk: tuple[float, float, float, float] | None = None  # (vx, vy, vtheta, time) last sent
+        self._settle_until_s = -math.inf  # no walk of the layer's own before a kick or a get-up has settled
         self.glance = HeadGlance(self.field, c.glance)
         if c.start_pose is not None:
             self._put_at(c.start_pose)
@@ -148,8 +151,14 @@ class TeamPlayer(Player):
     # --- the top layer -------------------------------------------------------------------------
     def decide(self, frame: SensorFrame, inputs: BehaviorInputs) -> MotionRequest:
         self._walk_target = None
+        self._now_s = frame.time_s
+        if inputs.motion.motion.startswith(("kick", "get_up")):
+            settle_s = self.settings.role_config("field_player").settle_after_motion_s
+            self._settle_until_s = frame.time_s + settle_s
+        self._know_robots(frame.time_s, inputs)
+        inputs = replace(inputs, robots=tuple((o.x_m, o.y_m, o.teammate) for o in self.obstacles))
         request = self._decide(frame, inputs)
-        request = self._around_robots(frame.time_s, inputs, request)
+        request = self._around_robots(inputs, request)
         return self._glance(frame.time_s, inputs, request)
 
     def _glance(self, t: float, inputs: BehaviorInputs, request: MotionRequest) -> MotionRequest:
@@ -165,21 +174,26 @@ class TeamPlayer(Player):
         head = self.glance.head(t, inputs.pose, allowed)
         return request if head is None else replace(request, head=head)
 
-    def _around_robots(self, t: float, inputs: BehaviorInputs, request: MotionRequest) -> MotionRequest:
-        """Every walk bent round the robots we see or are told of (the world model's robots)."""
+    def _know_robots(self, t: float, inputs: BehaviorInputs) -> None:
+        """The world model's robots: those we see, and our teammates where they say they are."""
         self.robot_map.see(inputs.percepts, inputs.pose)
         told = {p: (m.pose_x_m, m.pose_y_m, t) for p, m in self.mates.heard_from(t).items() if m.pose_valid}
         self.obstacles = self.robot_map.obstacles(t, told)
+
+    def _around_robots(self, inputs: BehaviorInputs, request: MotionRequest) -> MotionRequest:
+        """Every walk bent round the robots we know of; near the ball only round teammates (an
+        opponent there is contested, a teammate walked into is a fall for nothing)."""
         if request.kind != "walk":
             return request
         target = self._walk_target
         ball = inputs.ball
+        obstacles = self.obstacles
         if target is None and ball.valid:  # the automaton walks to the ball
             if math.hypot(ball.x_m - inputs.pose.x_m, ball.y_m - inputs.pose.y_m) < self.team_config.contest_ball_within_m:
-                return request
+                obstacles = tuple(o for o in obstacles if o.teammate)
             target = (ball.x_m, ball.y_m)
         velocity = (request.vx_mps, request.vy_mps, request.vtheta_radps)
-        bent, blocked = avoid(velocity, inputs.pose, [(o.x_m, o.y_m) for o in self.obstacles], target, self.team_config.avoid)
+        bent, blocked = avoid(velocity, inputs.pose, [(o.x_m, o.y_m) for o in obstacles], target, self.team_config.avoid)
         return replace(request, vx_mps=bent[0], vy_mps=bent[1], vtheta_radps=bent[2]) if blocked else request
 
     def _decide(self, frame: SensorFrame, inputs: BehaviorInputs) -> MotionRequest:
@@ -310,6 +324,23 @@ class TeamPlayer(Player):
             vx, vy, vth = walk_velocities(rel, 0.0, w)  # the last steps without turning
         else:  # on the spot: turn in place (sideways steps while turning topple the walk)
             vx, vy, vth = 0.0, 0.0, max(-w.max_vtheta_radps, min(w.max_vtheta_radps, w.turn_gain_per_s * turn))
+        return self._ramped_walk(vx, vy, vth)
+
+    def _ramped_walk(self, vx: float, vy: float, vth: float) -> MotionRequest:
+        """The layer's walks start and change speed as gently as the automata's (kick_approach.walk),
+        and wait for a kick or a get-up to settle: a full-rate turn from a standstill, or just
+        after a kick, toppled the supporter with nobody near."""
+        t, w = self._now_s, self.team_config.walk
+        if t < self._settle_until_s:
+            self._layer_walk = None
+            return self._stand(head=HeadRequest("sweep", pitch_rad=0.3))
+        last = self._last_sent
+        walking = self._layer_walk is not None and self._last_was_mine and last is not None and last.kind == "walk"
+        px, py, pth, pt = self._layer_walk if walking else (0.0, 0.0, 0.0, t)
+        linear, angular = w.accel_mps2 * (t - pt), w.angular_accel_radps2 * (t - pt)
+        vx, vy = (min(max(v, p - linear), p + linear) for v, p in ((vx, px), (vy, py)))
+        vth = min(max(vth, pth - angular), pth + angular)
+        self._layer_walk = (vx, vy, vth, t)
         return MotionRequest("walk", vx_mps=vx, vy_mps=vy, vtheta_radps=vth, head=HeadRequest("sweep", pitch_rad=0.3))
 
     def _near(self, pose: RobotPose, xy: tuple[float, float], radius_m: float) -> bool:
