@@ -28,6 +28,17 @@ def test_one_wrapping_and_one_pair_of_frame_transforms():
     assert geometry.field_to_robot(pose, *geometry.robot_to_field(pose, 0.3, 0.2)) == pytest.approx((0.3, 0.2))
 
 
+def test_no_angle_is_wrapped_outside_the_geometry_module():
+    from pathlib import Path
+
+    import robotstadium
+
+    root = Path(robotstadium.__file__).parent
+    inline = [str(p.relative_to(root)) for p in root.rglob("*.py")
+              if p.name != "geometry.py" and any(w in p.read_text() for w in ("math.remainder(", "% TWO_PI", "% (2 * math.pi)"))]
+    assert inline == []
+
+
 def test_one_odometry_increment_for_the_behavior_and_the_particle_filter():
     from robotstadium.behavior.geometry import odometry_delta as behavior_delta
     from robotstadium.localization.particle_models import odometry_delta as filter_delta

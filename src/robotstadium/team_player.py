@@ -39,6 +39,7 @@ from robotstadium.team_roles import (
     CAUTIOUS_WALK, RoleClaim, RoleConfig, TeamTuning, choose_striker, claims_from_messages, support_target, team_ball, time_to_ball_s,
 )
 from robotstadium import team_setup
+from robotstadium.geometry import wrap_rad
 
 #: the supporter's own kick-off spot on the side it walks in from, so READY's walk is short
 KICK_OFF_LAYOUT = KickOffLayout(supporter_own_m=(0.4, -0.9))
@@ -307,7 +308,7 @@ class TeamPlayer(Player):
         dx, dy = target_xy[0] - pose.x_m, target_xy[1] - pose.y_m
         cos, sin = math.cos(pose.theta_rad), math.sin(pose.theta_rad)
         rel = (cos * dx + sin * dy, -sin * dx + cos * dy)
-        turn = math.remainder(heading_rad - pose.theta_rad, 2 * math.pi)
+        turn = wrap_rad(heading_rad - pose.theta_rad)
         moved = self._standing_at is not None and math.dist(self._standing_at, target_xy) > c.leave_m
         if self._standing_at is not None and not moved and math.hypot(*rel) < c.leave_m and abs(turn) < c.leave_rad:
             return self._stand(head=HeadRequest("sweep", pitch_rad=0.35))
@@ -402,7 +403,7 @@ class TeamPlayer(Player):
                   "supporter": RoleIntent.SUPPORTER}.get(self.role, RoleIntent.NONE)
         return TeamMessage(
             team=self.team_config.team_number, player=self.team_config.player_number,
-            pose_x_m=_clip(pose.x_m), pose_y_m=_clip(pose.y_m), pose_theta_rad=math.remainder(_clip(pose.theta_rad), 2 * math.pi),
+            pose_x_m=_clip(pose.x_m), pose_y_m=_clip(pose.y_m), pose_theta_rad=wrap_rad(_clip(pose.theta_rad)),
             pose_valid=pose.valid, ball_x_m=_clip(ball.x_m), ball_y_m=_clip(ball.y_m), ball_valid=ball.valid,
             ball_age_s=min(60.0, max(0.0, t - ball.last_seen_s)) if ball.valid else 60.0,
             role=intent, time_to_ball_s=self._time_to_ball(t),

@@ -17,6 +17,7 @@ from typing import Iterable
 from robotstadium.behavior.walk_control import WalkControlConfig
 from robotstadium.gamecontroller.team_message import RoleIntent, TeamMessage
 from robotstadium.representations import BallEstimate, RobotPose
+from robotstadium.geometry import wrap_rad
 
 NO_BALL_TIME_S = 60.0  # the time to the ball of a robot that does not know where it is
 
@@ -65,7 +66,7 @@ def time_to_ball_s(pose: RobotPose, ball: BallEstimate, upright: bool, config: R
     if not (ball.valid and pose.valid and upright):
         return NO_BALL_TIME_S
     dx, dy = ball.x_m - pose.x_m, ball.y_m - pose.y_m
-    bearing = math.remainder(math.atan2(dy, dx) - pose.theta_rad, 2.0 * math.pi)
+    bearing = wrap_rad(math.atan2(dy, dx) - pose.theta_rad)
     t = math.hypot(dx, dy) / config.walk_speed_mps + abs(bearing) / config.turn_speed_radps
     return min(NO_BALL_TIME_S, t)
 

@@ -16,6 +16,7 @@ import math
 from dataclasses import dataclass
 
 from robotstadium.field import DEFAULT_FIELD, FieldConfig
+from robotstadium.geometry import wrap_rad
 
 MAX_PLAYERS_PER_TEAM = 3  # RoboCup 2010 Kid-size: a goalkeeper and two field players
 
@@ -73,7 +74,7 @@ def to_field(pose: tuple[float, float, float], attack_positive_x: bool) -> tuple
     x, y, theta = pose
     if attack_positive_x:
         return (x, y, theta)
-    return (-x, -y, math.remainder(theta + math.pi, 2.0 * math.pi))
+    return (-x, -y, wrap_rad(theta + math.pi))
 
 
 def start_spot(players_per_team: int, player: int, attack_positive_x: bool,

@@ -11,6 +11,7 @@ from dataclasses import dataclass
 
 from robotstadium.field import DEFAULT_FIELD, FieldConfig
 from robotstadium.representations import HeadRequest, RobotPose
+from robotstadium.geometry import wrap_rad
 
 
 @dataclass(frozen=True)
@@ -52,7 +53,7 @@ class HeadGlance:
         return self._head
 
     def _nearest_yaw(self, pose: RobotPose) -> float | None:
-        yaws = [math.remainder(math.atan2(y - pose.y_m, x - pose.x_m) - pose.theta_rad, 2 * math.pi)
+        yaws = [wrap_rad(math.atan2(y - pose.y_m, x - pose.x_m) - pose.theta_rad)
                 for x, y in self._landmarks]
         reachable = [a for a in yaws if abs(a) <= self.config.max_yaw_rad]
         return min(reachable, key=abs) if reachable else None

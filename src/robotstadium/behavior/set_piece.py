@@ -12,6 +12,7 @@ import math
 from dataclasses import dataclass
 
 from robotstadium.field import DEFAULT_FIELD, FieldConfig
+from robotstadium.geometry import wrap_rad
 
 Spot = tuple[float, float, float]  # x (m), y (m), heading (rad), field frame
 
@@ -56,7 +57,7 @@ def defender_spot(pose_xy: tuple[float, float], ball_xy: tuple[float, float], at
 
 
 def at_spot(pose: tuple[float, float, float], spot: Spot, config: SetPieceConfig = SetPieceConfig()) -> bool:
-    turn = math.remainder(spot[2] - pose[2], 2.0 * math.pi)
+    turn = wrap_rad(spot[2] - pose[2])
     return math.dist(pose[:2], spot[:2]) < config.ready_within_m and abs(turn) < config.ready_within_rad
 
 

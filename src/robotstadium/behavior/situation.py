@@ -14,6 +14,7 @@ from robotstadium.behavior.geometry import Point, carry_point, carry_pose, field
 from robotstadium.behavior.inputs import BehaviorInputs, RememberedPost
 from robotstadium.behavior.field_player_config import FieldPlayerConfig
 from robotstadium.localization.camera_geometry import in_image, point_to_pixel
+from robotstadium.geometry import wrap_rad
 from robotstadium.representations import (BallPercept, GoalPostPercept, HeadRequest, MotionStatus, Odometry,
                                           RobotPose)
 
@@ -130,7 +131,7 @@ def _remember_posts(inputs: BehaviorInputs, memory: BehaviorMemory, config: Fiel
         labelled += [("right", unknown[0]), ("left", unknown[1])]
     elif len(unknown) == 1 and len(memory.posts) == 1:
         known_side, known = next(iter(memory.posts.items()))
-        gap = math.remainder(unknown[0].bearing_rad - _bearing_now(known, odometry), 2 * math.pi)
+        gap = wrap_rad(unknown[0].bearing_rad - _bearing_now(known, odometry))
         if abs(gap) > config.min_post_separation_rad:
             side = "left" if gap > 0 else "right"
             if side != known_side:
@@ -139,7 +140,7 @@ def _remember_posts(inputs: BehaviorInputs, memory: BehaviorMemory, config: Fiel
         # Two sideless posts seen one after the other: the one more to the left is left.
         earlier = memory.sideless_post
         if earlier is not None and now - earlier.time_s <= config.post_memory_s:
-            gap = math.remainder(unknown[0].bearing_rad - _bearing_now(earlier, odometry), 2 * math.pi)
+            gap = wrap_rad(unknown[0].bearing_rad - _bearing_now(earlier, odometry))
             if abs(gap) > config.min_post_separation_rad:
                 side, other = ("left", "right") if gap > 0 else ("right", "left")
                 labelled.append((side, unknown[0]))

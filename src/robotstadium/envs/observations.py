@@ -24,6 +24,7 @@ from gymnasium import spaces
 
 from robotstadium import nao
 from robotstadium.representations import MotionStatus, SensorFrame
+from robotstadium.geometry import wrap_rad
 
 MOTION_STATES = ("stand", "walk", "kick", "falling", "fallen_front", "fallen_back", "getting_up")
 CAMERA_IDS = nao.CAMERA_NAMES  # the index is the camera's id
@@ -94,7 +95,7 @@ class ObservationBuilder:
         if self.skills:
             status = status or MotionStatus(motion="stand", done=True)
             odo = status.odometry
-            heading = math.remainder(odo.theta_rad, 2 * math.pi)
+            heading = wrap_rad(odo.theta_rad)
             obs["odometry"] = np.clip(np.array([odo.x_m, odo.y_m, heading], np.float32), -_ODOMETRY_HIGH, _ODOMETRY_HIGH)
             obs["motion"] = np.int64(MOTION_STATES.index(motion_state(status)))
         return obs

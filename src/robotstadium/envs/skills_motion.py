@@ -31,6 +31,7 @@ from robotstadium.motion.engine import EngineConfig
 from robotstadium.motion.footsteps import Pose2D
 from robotstadium.motion.head_control import HeadController
 from robotstadium.representations import ActuatorCommand, MotionRequest, MotionStatus, Odometry, SensorFrame
+from robotstadium.geometry import wrap_rad
 
 #: per axis (x m, y m, theta rad): a walk_to this near its target on an axis has arrived there
 AXIS_TOLERANCE = (0.012, 0.012, math.radians(3.0))
@@ -76,7 +77,7 @@ class SkillsMotion:
         if self._heading_obs is None:
             theta = heading
         else:  # the observation wraps the heading; the automaton carries angles across turns
-            theta = self.odometry.theta_rad + math.remainder(heading - self._heading_obs, 2 * math.pi)
+            theta = self.odometry.theta_rad + wrap_rad(heading - self._heading_obs)
         self._heading_obs = heading
         self.odometry = Odometry(x, y, theta)
         if state != "stand" or self.state != "stand":
@@ -119,7 +120,7 @@ class SkillsMotion:
     def _remaining(self) -> Pose2D:
         here = Pose2D(self.odometry.x_m, self.odometry.y_m, self.odometry.theta_rad)
         rem = self._target.relative_to(here)
-        return Pose2D(rem.x_m, rem.y_m, math.remainder(rem.theta_rad, 2 * math.pi))
+        return Pose2D(rem.x_m, rem.y_m, wrap_rad(rem.theta_rad))
 
     def _arrived(self) -> bool:
         return self._axes is not None and not any(self._axes)

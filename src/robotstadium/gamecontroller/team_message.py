@@ -22,6 +22,7 @@ import construct as cs
 from robotstadium.gamecontroller.codec import I16, U8, U16, PacketError, build_checked, check_frame
 from robotstadium.gamecontroller.constants import GAMECONTROLLER_HEADER, HL_MAX_PLAYERS, RETURN_HEADER
 from robotstadium.gamecontroller.relay import RELAY_HEADER
+from robotstadium.geometry import wrap_rad
 
 TEAM_MESSAGE_HEADER = b"RStm"
 TEAM_MESSAGE_VERSION = 1
@@ -97,7 +98,7 @@ def encode_team_message(message: TeamMessage) -> bytes:
             raise ValueError(f"{name} must be finite, got {getattr(message, name)}")
     theta = message.pose_theta_rad
     if abs(theta) > math.pi + 5e-5:  # beyond +-pi by more than the resolution: wrap into [-pi, pi]
-        theta = math.remainder(theta, 2.0 * math.pi)
+        theta = wrap_rad(theta)
     flags = (_FALLEN if message.fallen else 0) | (_POSE_VALID if message.pose_valid else 0)
     flags |= _BALL_VALID if message.ball_valid else 0
     values = {

@@ -13,6 +13,7 @@ from dataclasses import dataclass, fields, replace
 from robotstadium.motion.footsteps import Pose2D
 from robotstadium.motion.walk import WalkConfig
 from robotstadium.representations import MotionRequest
+from robotstadium.geometry import wrap_rad
 
 
 @dataclass(frozen=True)
@@ -59,7 +60,7 @@ def clamp_request(request: MotionRequest, limits: RequestLimits) -> tuple[Motion
             scale = limits.max_walk_to_m / distance
             changes.update(dx_m=request.dx_m * scale, dy_m=request.dy_m * scale)
         # Turning by more than half a turn is turning the other way round.
-        wrapped = (request.dtheta_rad + math.pi) % (2 * math.pi) - math.pi
+        wrapped = wrap_rad(request.dtheta_rad)
         if abs(request.dtheta_rad) > math.pi and wrapped != request.dtheta_rad:
             changes["dtheta_rad"] = wrapped
     return (replace(request, **changes) if changes else request), tuple(sorted(changes)), None

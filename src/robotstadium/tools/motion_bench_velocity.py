@@ -17,6 +17,7 @@ from robotstadium.motion.engine import MotionEngine
 from robotstadium.motion.walk_limits import WALK_LIMITS
 from robotstadium.representations import MotionRequest
 from robotstadium.tools.motion_bench_walk import make_simulation
+from robotstadium.geometry import wrap_rad
 
 
 @dataclass(frozen=True)
@@ -47,7 +48,7 @@ def velocity_trial(seed: int, vx_mps: float, vy_mps: float, vtheta_radps: float,
             video.capture(sim)
         t = sim.truth().robots[0]
         if last_theta is not None:
-            unwrapped += (t.theta_rad - last_theta + math.pi) % (2 * math.pi) - math.pi
+            unwrapped += wrap_rad(t.theta_rad - last_theta)
         last_theta = t.theta_rad
         if not t.upright or t.body_on_ground or status.fallen != "upright":
             fell = True

@@ -16,6 +16,7 @@ from robotstadium.stadium.simulation import Perturbation, Placement, Simulation,
 
 from robotstadium.motion.engine import EngineConfig, MotionEngine
 from robotstadium.representations import MotionRequest
+from robotstadium.geometry import wrap_rad
 
 
 @dataclass(frozen=True)
@@ -84,7 +85,7 @@ def run_request(sim: Simulation, seed: int, request: MotionRequest, config: Walk
     along, lateral = c * dx + s * dy, -s * dx + c * dy
     odo = engine.odometry.pose.relative_to(odo0)
     wanted = request.dtheta_rad if request.kind in ("walk_to", "turn") else 0.0
-    heading_error = (t1.theta_rad - t0.theta_rad - wanted + math.pi) % (2 * math.pi) - math.pi
+    heading_error = wrap_rad(t1.theta_rad - t0.theta_rad - wanted)
     steady = 2 * quarter / (crossed[1] - crossed[0]) if len(crossed) == 2 and crossed[1] > crossed[0] else 0.0
     return WalkTrial(seed, fell, done, along, lateral, frame.time_s - start_s, heading_error,
                      math.hypot(odo.x_m - along, odo.y_m - lateral), steady)
