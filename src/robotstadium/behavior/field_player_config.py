@@ -135,7 +135,7 @@ class FieldPlayerConfig:
     turn_first_rad: float = 60.0 * DEG
     detour_radius_m: float = 0.35  # pass the ball at this distance when on its goal side
     #: E5 passing the ball on a detour is no T9, unless it comes nearer than this (then E6 takes
-    #: over: a detour that cut closer walked into the ball and fell, seed 100005) *(choice)*
+    #: over: a detour that cut closer walked into the ball and fell) *(choice)*
     detour_pass_m: float = 0.25
     #: where the ball must lie for each kick, and how precisely, is the motion's (motion.kicks);
     #: T10 wants it within this fraction of the kick's own tolerance

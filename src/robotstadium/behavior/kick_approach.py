@@ -72,7 +72,7 @@ def walk_to_point(s, m, c, target: Point, heading: float, look: HeadRequest) -> 
         return MotionRequest("stand", head=look, request_id=m.request_id)
     dx, dy = field_to_robot(s.pose, *target)
     # Near the point with a large turn left: turn on the spot first. Side steps and a turn of
-    # 100-150 deg at once beside the ball fell 6 times in one episode (seed 100005).
+    # 100-150 deg at once beside the ball fell 6 times in one episode.
     turn_first = math.hypot(dx, dy) < c.turn_first_within_m and abs(heading) > c.turn_first_rad
     if (m.approach_goal is None or m.approach_request_id != m.request_id or s.motion_finished(m.request_id)
             or math.dist(m.approach_goal, target) > c.approach_retarget_m or turn_first != m.approach_turn_first):

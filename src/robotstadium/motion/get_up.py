@@ -42,8 +42,8 @@ class GetUpConfig:
     roll_over_when_back: bool = True  # this model's way: roll onto the front, then the front get-up
     max_attempts: int = 8
     #: once this many rises have begun in one get-up, the next ones play `get_up_front_careful`
-    #: (the same poses, slower): the quick rise failed three times from the test's front fall
-    #: (seed 2), where the careful one stands at its first try
+    #: (the same poses, slower): the quick rise failed three times in a row from the test's front
+    #: fall, where the careful one stands at its first try
     careful_after_rises: int = 1
     time_scale: float = 1.0  # every keyframe of a rise (not of a roll) takes this times its time
     settle_s: float = 0.3  # lie still this long before starting (the bounce after the impact)

@@ -39,7 +39,7 @@ class StepAdjustConfig:
     gain: float = 1.5
     # The gait's own rocking stays inside these (2 m walks at 0.3 m/s: forward p95 5 cm, the
     # heel strikes rock the pitch; sideways p95 1.3 cm, max 1.8 cm). In play it rocks more: with
-    # 3 cm sideways and 8 cm forward, 20 undisturbed episodes (eval --seed 1) fell 12 times with
+    # 3 cm sideways and 8 cm forward, 20 undisturbed seeded episodes fell 12 times with
     # the landings moved and 25 times with the hips' shift as well, against 1 without either
     # (the shift drove the gait's own sway until the robot toppled); with 5 and 10 cm, 2 times.
     dead_band_forward_m: float = 0.10

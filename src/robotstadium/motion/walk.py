@@ -60,7 +60,7 @@ class WalkConfig:
     arrive_tolerance_m: float = 0.015
     arrive_tolerance_rad: float = math.radians(2.0)
     # Torso placements per tick that put the model's CoM on the preview's (warm-started from the
-    # last tick). One is cheaper but slipped more: seed 0 walked 2.13 m for 2.0, odometry off 0.15.
+    # last tick). One is cheaper but slipped more: a 2.0 m walk went 2.13 m, odometry off 0.15.
     com_iterations: int = 1
     planned_steps: int = 6  # covers the 1.6 s preview at 0.4 s per step
     limits: StepLimits = field(default_factory=StepLimits)
