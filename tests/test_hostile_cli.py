@@ -44,6 +44,7 @@ cli._register()
     (["perception-view", "--x", "nan"], ["--x", "nan"]),
     (["perception-view", "--yaw-deg", "inf"], ["--yaw-deg", "inf"]),
     (["perception-bench", "--table", "/nonexistent.npz"], ["--table /nonexistent.npz"]),
+    (["perception-bench", "--table", "/dev/zero"], ["--table /dev/zero", "not a regular file"]),
     (["replay", "/nonexistent.rrd"], ["FILE /nonexistent.rrd", "no such file"]),
     (["replay", "/dev/zero"], ["FILE /dev/zero", "not a file"]),
     (["replay", "/nonexistent.rrd", "--port", "70000"], ["--port", "70000"]),

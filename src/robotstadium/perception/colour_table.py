@@ -70,8 +70,10 @@ class ColourTable:
 def load_table(path: Path | str) -> ColourTable:
     """Read a table written by `ColourTable.save`; any problem raises ColourTableError naming the file."""
     path = Path(path)
-    if not path.is_file():
+    if not path.exists():
         raise ColourTableError(f"colour table file not found: {path}")
+    if not path.is_file():  # a device such as /dev/zero would be read for ever
+        raise ColourTableError(f"colour table {path} is not a regular file")
     try:
         with np.load(path, allow_pickle=False) as data:
             labels = np.asarray(data["labels"])
