@@ -27,11 +27,14 @@ GRAVITY_MPS2 = 9.81
 
 @dataclass(frozen=True)
 class StepAdjustConfig:
-    # On: of 2.0 N*s shoves on a robot walking at full speed from 40 seeded directions (motion-bench
-    # push_survival), pushed at a random moment of the gait, 28/40 stood with the landings moved
-    # and the hips' shift below, 19/40 without; pushed at the bench's fixed moment (the right foot
-    # late in its swing), 24/40 against 23/40.
-    enabled: bool = True
+    # Off by default, because play says so. On the bench (motion-bench push_survival, 2.0 N*s on a
+    # robot walking straight at full speed, 40 seeded directions) it helps: 28/40 stood when pushed
+    # at a random moment of the gait with the landings moved and the hips' shift below, 19/40
+    # off; 24/40 against 23/40 at the bench's fixed moment. In play it costs: 40 seeded episodes
+    # with the paper's disturbance (a shove every 30 s while standing, turning, stepping round the
+    # ball) fell 2.08 times an episode with it (median 49.0 s to goal) against 1.33 (36.2 s) off;
+    # undisturbed 0.10 falls (29.5 s, one E6 visit 2.93 s) against 0.45 (25.9 s, 2.41 s).
+    enabled: bool = False
     # Landing shift per metre of capture-point error. Walking at 0.32 m/s, 2.0 N*s shoves from 40
     # seeded directions: 25 of 40 stood without any shift, 30 at gain 1, 31 at 1.5, 30 at 2. Two
     # other reactions measured worse and are not here: landing at once when the body falls over
