@@ -30,7 +30,13 @@ def _config(fake: FakeGameController, tmp_path, half_s=2.0) -> MatchConfig:
 def test_the_referee_drives_the_gamecontroller_and_the_robots_obey_its_packets(tmp_path):
     with FakeGameController(team_numbers=(7, 9), goalkeepers=(2, 2)) as fake:
         summary = run_match(_config(fake, tmp_path))
-        time.sleep(1.0)  # the last queued commands and returns arrive
+        # the last queued commands and returns arrive (within 1 s on a quiet machine; a loaded one
+        # is given longer, or the match's last CLOCK is read before it came)
+        deadline = time.monotonic() + 10.0
+        while time.monotonic() < deadline and not any(
+                ":CLOCK:" in line and int(line.rsplit(":", 1)[1]) > 8000 for _, line in list(fake.lines)):
+            time.sleep(0.1)
+        time.sleep(1.0)
     assert summary["completed"] and summary["interrupted"] is None
     gc = summary["gamecontroller"]
     assert gc["mode"] == "external" and gc["team_numbers"] == [7, 9] and gc["packets_delivered"] >= 5
