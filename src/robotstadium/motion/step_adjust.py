@@ -117,13 +117,12 @@ class CapturePointEstimator:
         return CaptureError(offset[0] + v[0] / w, offset[1] + v[1] / w, offset, v)
 
 
-def com_shift(error: CaptureError, yaw_rad: float, config: StepAdjustConfig, sway_share: float = 0.0) -> np.ndarray:
+def com_shift(error: CaptureError, yaw_rad: float, config: StepAdjustConfig) -> np.ndarray:
     """The offset (walk frame, m) added to the planned centre of mass against the capture error."""
     if config.com_shift_gain == 0.0:
         return np.zeros(2)
-    widen = 1.0 + config.turning_band_gain * sway_share
-    fx = -config.com_shift_gain * _beyond(error.forward_m, config.dead_band_forward_m * widen)
-    fy = -config.com_shift_gain * _beyond(error.left_m, config.dead_band_side_m * widen)
+    fx = -config.com_shift_gain * _beyond(error.forward_m, config.dead_band_forward_m)
+    fy = -config.com_shift_gain * _beyond(error.left_m, config.dead_band_side_m)
     norm = math.hypot(fx, fy)
     if norm > config.com_shift_max_m:
         fx, fy = fx * config.com_shift_max_m / norm, fy * config.com_shift_max_m / norm

@@ -359,13 +359,13 @@ class WalkGenerator:
             self.timeline = self._plan(self.t_s)
         ramp = min(1.0, self.t_s / max(self._hold_s + self._shift_s, 1e-6))
         left, right, _, _, _ = self.timeline.feet_at(self.t_s, self.left, self.right)
-        self._adjust_landing(frame, cfg.torso_pitch_rad * ramp, left.theta_rad + 0.5 * wrap_rad(right.theta_rad - left.theta_rad))
+        heading_rad = left.theta_rad + 0.5 * wrap_rad(right.theta_rad - left.theta_rad)  # before any re-plan
+        self._adjust_landing(frame, cfg.torso_pitch_rad * ramp, heading_rad)
         tl = self.timeline
         n = cfg.preview.preview_ticks + 1
         com_xy = self.preview.step(self._reference(tl, n))
         if cfg.step_adjust.enabled:
-            com_xy = com_xy + com_shift(self.capture_error, left.theta_rad + 0.5 * wrap_rad(right.theta_rad - left.theta_rad),
-                                        cfg.step_adjust)
+            com_xy = com_xy + com_shift(self.capture_error, heading_rad, cfg.step_adjust)
         left, right, lift_l, lift_r, swinging = tl.feet_at(self.t_s, self.left, self.right)
         height = self.start_height_m + (cfg.torso_height_m - self.start_height_m) * ramp
         yaw = left.theta_rad + 0.5 * wrap_rad(right.theta_rad - left.theta_rad)
