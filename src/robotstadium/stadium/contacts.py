@@ -2,7 +2,9 @@
 
 Read after every physics step (2 ms): a kick's contact lasts only a few steps, and the control
 tick (10 ms) would miss some. The result is ground truth for the referee (through
-`Simulation.truth()`), never for a player.
+`Simulation.truth()`), never for a player. A tick in which no robot geom comes within
+`REACH_M` of the ball and no two robots within `REACH_M` of each other cannot bring such a
+contact, and its steps' contact lists are not read.
 """
 
 from __future__ import annotations
@@ -12,7 +14,12 @@ from dataclasses import dataclass
 import mujoco
 import numpy as np
 
+from robotstadium.stadium.tick_kernels import contacts_possible
+
 BALL_GEOM = "orange_ball"
+#: relative motion that two bounding spheres may close within one tick (6 physics steps of 2 ms
+#: from the positions before the tick's first step) at 20 m/s, far above a kicked ball or a fall
+REACH_M = 20.0 * 0.012
 
 
 @dataclass(frozen=True)
@@ -37,7 +44,11 @@ class ContactWatch:
 
     def __init__(self, model: mujoco.MjModel) -> None:
         #: for every geom the robot it belongs to, or -1 (a list: read per contact in Python)
-        self.robot_of: list[int] = robot_of_geom(model).tolist()
+        self._robot_of = robot_of_geom(model)
+        self.robot_of: list[int] = self._robot_of.tolist()
+        self._robot_count = int(self._robot_of.max()) + 1
+        self._rbound = model.geom_rbound.copy()
+        self._reach_m = REACH_M + float(model.geom_margin.max(initial=0.0))  # contacts begin at the margin
         self._ball = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_GEOM, BALL_GEOM)
         if self._ball < 0:
             raise KeyError(BALL_GEOM)
@@ -48,15 +59,18 @@ class ContactWatch:
         #: pairs (i < j) of robots in contact during the last control tick
         self.robot_pairs: frozenset[tuple[int, int]] = frozenset()
         self._pairs: set[tuple[int, int]] = set()
+        self._watching = True  # whether this tick's contacts are read
 
-    def begin_tick(self) -> None:
+    def begin_tick(self, data: mujoco.MjData) -> None:
         self._pairs = set()
+        self._watching = contacts_possible(data.geom_xpos, self._rbound, self._robot_of, self._robot_count,
+                                           self._ball, self._reach_m)
 
     def end_tick(self) -> None:
         self.robot_pairs = frozenset(self._pairs)
 
     def observe(self, data: mujoco.MjData, time_s: float) -> None:
-        if data.ncon == 0:
+        if not self._watching or data.ncon == 0:
             return
         # a handful of contacts per step: plain Python on the geom pairs costs a tenth of NumPy's
         # per-call overhead, and this runs after every 2 ms physics step

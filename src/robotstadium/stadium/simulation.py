@@ -18,6 +18,7 @@ import numpy as np
 
 from robotstadium import kinematics, nao
 from robotstadium.representations import ActuatorCommand, CameraImage, SensorFrame
+from robotstadium.stadium import tick_kernels as kernels
 from robotstadium.stadium import world
 from robotstadium.stadium.contacts import ContactWatch
 from robotstadium.stadium.camera_render import RobotCameraRenderer, sized_renderer
@@ -82,11 +83,18 @@ class Simulation:
         self.robot_count = config.world.robot_count
         self.model = world.build_model(config.world)
         self.data = mujoco.MjData(self.model)
+        # views into MjData's own memory, read every tick (each attribute access builds a new view)
+        self._qpos = self.data.qpos
+        self._badqacc = self.data.warning[mujoco.mjtWarning.mjWARN_BADQACC]
         self.substeps = int(round(config.control_timestep_s / self.model.opt.timestep))
+        self._dt = self.model.opt.timestep
+        self._max_delta = nao.JOINT_MAX_SPEED_RADPS * self._dt
+        self._noise_scale = np.array([config.accelerometer_noise_mps2, config.gyro_noise_radps]).reshape(2, 1, 1)
         self._index_model()
         self.contacts = ContactWatch(self.model)
         self._nominal = (self.model.body_mass.copy(), self.model.body_inertia.copy(),
                          self.model.geom_friction.copy(), self.model.actuator_gainprm.copy())
+        self._forces_on = True  # the torsos' applied forces may be non-zero (the next substep clears them)
         self._renderer: RobotCameraRenderer | None = None
         self._overview: dict[tuple[int, int], mujoco.Renderer] = {}
         self.rng = np.random.default_rng(0)
@@ -126,6 +134,8 @@ class Simulation:
         self._kv = -np.array([m.actuator_biasprm[a, 2] for a in self._act.ravel()]).reshape(self._act.shape)
         self._foot_geoms = [mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_GEOM, f"r{r}_{s}Foot_sole")
                             for r in range(self.robot_count) for s in "LR"]
+        self._sole_geoms = frozenset(self._foot_geoms)
+        self._carpet_geom = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_GEOM, "green_carpet")
         self._robot_bodies = [
             [b for b in range(m.nbody) if (mujoco.mj_id2name(m, mujoco.mjtObj.mjOBJ_BODY, b) or "").startswith(f"r{r}_")]
             for r in range(self.robot_count)
@@ -186,7 +196,7 @@ class Simulation:
         self._cam_due = np.zeros((self.robot_count, len(nao.CAMERA_NAMES)))
         self._inbox: list[list[bytes]] = [[] for _ in range(self.robot_count)]
         self.outbox: list[tuple[int, bytes]] = []
-        self._warnings = int(d.warning[mujoco.mjtWarning.mjWARN_BADQACC].number)
+        self._warnings = self._badqacc.number
         idle = ActuatorCommand(np.zeros(nao.JOINT_COUNT), np.zeros(nao.JOINT_COUNT), ())
         return self._frames([idle] * self.robot_count)
 
@@ -242,44 +252,46 @@ class Simulation:
                 self.outbox.extend((r, b) for b in c.send)
         desired = np.array([c.joint_targets_rad for c in commands])  # shapes checked above: np.stack's work
         stiffness = np.array([c.stiffness for c in commands])
-        # all robots checked at once; the robot and the value are named only when one is bad (the
-        # array methods, not np.all / np.clip: their wrappers cost more than the work on 21 joints)
-        if not ((desired >= _LOWER_OK).all() and (desired <= _UPPER_OK).all()):  # NaN fails both
+        # all robots checked at once (compiled: NumPy's calls cost more than the work on 21 joints);
+        # the robot and the value are named only when one is bad
+        flags = kernels.check_commands(desired, stiffness, self._stiffness, self._ctrl_target, _LOWER_OK, _UPPER_OK,
+                                       self._max_delta, bool(self._pushes))
+        if flags & kernels.BAD_TARGET:
             for r in range(self.robot_count):
                 self._check_targets(r, desired[r])
-        if not ((stiffness >= 0.0).all() and (stiffness <= 1.0).all()):
+        if flags & kernels.BAD_STIFFNESS:
             r = int(np.flatnonzero(~((stiffness >= 0.0) & (stiffness <= 1.0)).all(axis=1))[0])
             raise ValueError(f"robot {r}: stiffness must be {nao.JOINT_COUNT} values in [0, 1]")
-        if not (stiffness == self._stiffness).all():
+        if flags & kernels.STIFFNESS_CHANGED:
             self._stiffness = stiffness
             self._set_gains(stiffness)
         m, d = self.model, self.data
-        dt = m.opt.timestep
-        max_delta = nao.JOINT_MAX_SPEED_RADPS * dt
-        # the servo boards move their set-point no faster than the motor's speed limit
-        gap = desired - self._ctrl_target
-        if not self._pushes and (np.abs(gap) <= max_delta).all():
+        dt = self._dt
+        steady = bool(flags & kernels.STEADY)
+        if steady:
             self._ctrl_target = desired.copy()  # reached within the first substep: one call for all
             d.ctrl[self._act] = self._ctrl_target
-            steady = True
         else:
-            steady = False
-        self.contacts.begin_tick()
+            # the servo boards move their set-point no faster than the motor's speed limit
+            ramp = np.empty((self.substeps, *desired.shape))
+            kernels.ramp_set_points(self._ctrl_target, desired, self._max_delta, ramp)
+            self._ctrl_target = ramp[-1].copy()
+        self.contacts.begin_tick(d)
+        observe = self.contacts.observe
         for k in range(self.substeps):
             if not steady:
-                self._ctrl_target += np.minimum(np.maximum(desired - self._ctrl_target, -max_delta), max_delta)
-                d.ctrl[self._act] = self._ctrl_target
+                d.ctrl[self._act] = ramp[k]
                 self._apply_pushes(dt)
             mujoco.mj_step(m, d)
-            self.contacts.observe(d, self.time_s + (k + 1) * dt)
+            observe(d, self.time_s + (k + 1) * dt)
         self.contacts.end_tick()
         self.time_s += self.substeps * dt
         self._check_stable()
         return self._frames(commands)
 
     def _check_stable(self) -> None:
-        n = int(self.data.warning[mujoco.mjtWarning.mjWARN_BADQACC].number)
-        if n != self._warnings or not np.isfinite(self.data.qpos).all():
+        n = self._badqacc.number
+        if n != self._warnings or not kernels.all_finite(self._qpos):
             self._warnings = n
             raise PhysicsError(f"physics became unstable at t = {self.time_s:.3f} s (NaN or bad acceleration)")
 
@@ -289,10 +301,10 @@ class Simulation:
         sd = self.data.sensordata
         n = self.robot_count
         q_all = sd[self._s_joint]
-        acc_all = (sd[self._s_acc_idx] + self.rng.normal(0, self.config.accelerometer_noise_mps2, (n, 3))).clip(
-            -nao.ACCELEROMETER_RANGE_MPS2, nao.ACCELEROMETER_RANGE_MPS2)
-        gyro_all = (sd[self._s_gyro_idx] + self.rng.normal(0, self.config.gyro_noise_radps, (n, 3))).clip(
-            -nao.GYRO_RANGE_RADPS, nao.GYRO_RANGE_RADPS)
+        # one draw for both: the accelerometers' n x 3 values, then the gyros' (as two calls drew them)
+        noise = self.rng.normal(0.0, self._noise_scale, (2, n, 3))
+        acc_all = (sd[self._s_acc_idx] + noise[0]).clip(-nao.ACCELEROMETER_RANGE_MPS2, nao.ACCELEROMETER_RANGE_MPS2)
+        gyro_all = (sd[self._s_gyro_idx] + noise[1]).clip(-nao.GYRO_RANGE_RADPS, nao.GYRO_RANGE_RADPS)
         fsr_all = sd[self._s_fsr].clip(0.0, nao.FSR_MAX_N)
         quats = sd[self._s_quat_idx].tolist()
         frames = []
@@ -347,8 +359,11 @@ class Simulation:
         self._pushes.append((robot, np.asarray(force_n, float), self.time_s + duration_s))
 
     def _apply_pushes(self, dt: float) -> None:
+        if not self._pushes and not self._forces_on:
+            return  # nothing pushes and the forces were cleared
         xf = self.data.xfrc_applied
         xf[self._torso_body, :3] = 0.0
+        self._forces_on = bool(self._pushes)
         if not self._pushes:
             return
         live = []

@@ -16,13 +16,16 @@ if TYPE_CHECKING:
     from robotstadium.stadium.simulation import Simulation
 
 
-def quat_to_rpy(q: np.ndarray) -> tuple[float, float, float]:
+def quat_to_rpy(q) -> tuple[float, float, float]:
     """Roll, pitch, yaw (rad, ZYX convention) of a unit quaternion (w, x, y, z)."""
-    w, x, y, z = (float(v) for v in q)
+    w, x, y, z = q.tolist() if isinstance(q, np.ndarray) else q
     roll = math.atan2(2 * (w * x + y * z), 1 - 2 * (x * x + y * y))
     pitch = math.asin(max(-1.0, min(1.0, 2 * (w * y - z * x))))
     yaw = math.atan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z))
     return roll, pitch, yaw
+
+
+_UPRIGHT_COS = math.cos(math.radians(45))  # torso within 45 deg of vertical
 
 
 @dataclass(frozen=True)
@@ -65,35 +68,32 @@ class WorldTruth:
 
 
 def read_truth(sim: "Simulation") -> WorldTruth:
-    d, m = sim.data, sim.model
+    d = sim.data
+    qpos, qvel = d.qpos, d.qvel
     robots = []
     on_ground = _bodies_on_ground(sim)
+    rot = np.empty(9)
     for r in range(sim.robot_count):
-        pos = d.qpos[sim._root_q[r]: sim._root_q[r] + 3]
-        quat = d.qpos[sim._root_q[r] + 3: sim._root_q[r] + 7]
-        rot = np.empty(9)
-        mujoco.mju_quat2Mat(rot, quat)
-        rot = rot.reshape(3, 3)
-        heading = math.atan2(rot[1, 0], rot[0, 0])
+        a, v = sim._root_q[r], sim._root_v[r]
+        mujoco.mju_quat2Mat(rot, qpos[a + 3: a + 7])
+        m = rot.tolist()  # row-major 3 x 3
+        x, y, z, *quat = qpos[a: a + 7].tolist()
         roll, pitch, _ = quat_to_rpy(quat)
-        vel = d.qvel[sim._root_v[r]: sim._root_v[r] + 2]  # a free joint's linear velocity: world frame
-        robots.append(RobotTruth(float(pos[0]), float(pos[1]), heading, float(pos[2]), roll, pitch,
-                                 bool(rot[2, 2] > math.cos(math.radians(45))), r in on_ground,
-                                 float(vel[0]), float(vel[1])))
-    b = d.qpos[sim._ball_q: sim._ball_q + 3]
-    v = d.qvel[sim._ball_v: sim._ball_v + 3]
-    return WorldTruth(float(sim.time_s), tuple(robots),
-                      BallTruth(float(b[0]), float(b[1]), float(b[2]), float(v[0]), float(v[1]), float(v[2])),
+        vx, vy = qvel[v: v + 2].tolist()  # a free joint's linear velocity: world frame
+        robots.append(RobotTruth(x, y, math.atan2(m[3], m[0]), z, roll, pitch, m[8] > _UPRIGHT_COS, r in on_ground,
+                                 vx, vy))
+    b = qpos[sim._ball_q: sim._ball_q + 3].tolist()
+    bv = qvel[sim._ball_v: sim._ball_v + 3].tolist()
+    return WorldTruth(float(sim.time_s), tuple(robots), BallTruth(*b, *bv),
                       sim.contacts.last_ball_touch, sim.contacts.robot_pairs)
 
 
 def _bodies_on_ground(sim: "Simulation") -> set[int]:
     """Robots with a non-sole geom in contact with the carpet (the referee reads this every tick:
     the geom pairs as one list, the robots of the geoms from the contact watch's table)."""
-    carpet = mujoco.mj_name2id(sim.model, mujoco.mjtObj.mjOBJ_GEOM, "green_carpet")
     if sim.data.ncon == 0:
         return set()
-    soles = set(sim._foot_geoms)
+    carpet, soles = sim._carpet_geom, sim._sole_geoms
     robot_of = sim.contacts.robot_of
     out = set()
     for g1, g2 in sim.data.contact.geom.tolist():
