@@ -10,8 +10,11 @@ from __future__ import annotations
 import math
 
 import numpy as np
+from numpy.linalg import _umath_linalg
 
 from robotstadium import nao
+
+_EYE4 = np.eye(4)
 
 # Joints in an order where every parent link comes before its children.
 _CHAIN: tuple[nao.JointSpec, ...] = tuple(
@@ -31,11 +34,18 @@ def rotation_about(axis: tuple[float, float, float] | np.ndarray, angle_rad: flo
 
 
 def transform(rotation: np.ndarray | None = None, translation=(0.0, 0.0, 0.0)) -> np.ndarray:
-    t = np.eye(4)
+    t = _EYE4.copy()  # np.eye(4) builds it anew, several times slower; the walk makes three a tick
     if rotation is not None:
         t[:3, :3] = rotation
     t[:3, 3] = translation
     return t
+
+
+def inverse_transform(t: np.ndarray) -> np.ndarray:
+    """np.linalg.inv of a 4x4 rigid transform, bit for bit: the same LAPACK gufunc without the
+    wrapper's checks and error-state context, which cost three times the inversion (the walk
+    inverts its torso pose every tick). A rigid transform is never singular."""
+    return _umath_linalg.inv(np.asarray(t, dtype=float), signature="d->d")
 
 
 def _joint_value(joint_angles_rad: np.ndarray, name: str) -> float:

@@ -173,7 +173,7 @@ def vertical_fov_rad(width_px: int = CAMERA_WIDTH_PX, height_px: int = CAMERA_HE
 
 def clamp_to_limits(angles_rad: np.ndarray) -> np.ndarray:
     """Joint angles clipped into the published limits (array in JOINT_NAMES order)."""
-    return np.clip(angles_rad, JOINT_LOWER_RAD, JOINT_UPPER_RAD)
+    return np.asarray(angles_rad).clip(JOINT_LOWER_RAD, JOINT_UPPER_RAD)  # np.clip's work, half its call's cost
 
 
 def pose_from_degrees(**angles_deg: float) -> np.ndarray:

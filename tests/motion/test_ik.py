@@ -97,3 +97,47 @@ def test_fast_leg_kinematics_matches_reference():
         ref = kinematics.sole_transforms(q)
         assert np.allclose(com, kinematics.centre_of_mass(q), atol=1e-12)
         assert all(np.allclose(soles[s], ref[s], atol=1e-12) for s in soles)
+
+
+def _one_leg_at_a_time(base, left, right, support):
+    """solve_legs as it was before both legs went into one compiled call: leg by leg, then np.clip."""
+    h_left, h_right = leg_ik.exact_hip_yaw_pitch("left", left), leg_ik.exact_hip_yaw_pitch("right", right)
+    h = {"left": h_left, "right": h_right}.get(support or "", 0.5 * (h_left + h_right))
+    legs = [leg_ik.solve_leg("left", left, h), leg_ik.solve_leg("right", right, h)]
+    q = np.array(base, dtype=float)
+    for names, leg in zip((nao.LEFT_LEG, nao.RIGHT_LEG), legs):
+        q[[nao.JOINT_INDEX[n] for n in names]] = leg.angles()
+    limited = nao.clamp_to_limits(q)
+    cut = tuple(n for n in nao.JOINT_NAMES if n in LEG_JOINTS and limited[nao.JOINT_INDEX[n]] != q[nao.JOINT_INDEX[n]])
+    return limited, legs, cut
+
+
+@pytest.mark.parametrize("support", [None, "left", "right"])
+def test_both_legs_in_one_call_are_bit_for_bit_one_leg_at_a_time(support):
+    rng = np.random.default_rng(7)
+    clamped_seen = False
+    for _ in range(60):
+        soles = kinematics.sole_transforms(_random_leg_pose(rng))
+        left, right = soles["left"].copy(), soles["right"].copy()
+        left[:3, 3] += rng.uniform(-0.03, 0.03, 3)  # sometimes out of reach: the limits cut
+        base = STAND_POSE_RAD + rng.uniform(-0.2, 0.2, nao.JOINT_COUNT)
+        sol = leg_ik.solve_legs(base, left, right, support)
+        limited, legs, cut = _one_leg_at_a_time(base, left, right, support)
+        assert sol.joint_angles_rad.tobytes() == limited.tobytes()
+        assert (sol.left, sol.right) == tuple(legs)
+        assert sol.clamped_joints == cut
+        clamped_seen |= bool(cut)
+    assert clamped_seen
+
+
+def test_both_legs_chain_is_bit_for_bit_each_leg():
+    from robotstadium.motion import leg_fk
+
+    rng = np.random.default_rng(4)
+    kin = LegKinematics()
+    for _ in range(20):
+        q = STAND_POSE_RAD + rng.uniform(-0.3, 0.3, nao.JOINT_COUNT)
+        soles, com = kin.soles_and_com(q)
+        (left, m_left, _), (right, m_right, _) = leg_fk._leg(q, "left"), leg_fk._leg(q, "right")
+        assert soles["left"].tobytes() == left.tobytes() and soles["right"].tobytes() == right.tobytes()
+        assert com.tobytes() == ((kin._upper(q) + m_left + m_right) / nao.TOTAL_MASS_KG).tobytes()

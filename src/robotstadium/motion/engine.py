@@ -44,6 +44,10 @@ STAND_BALANCE = BalanceConfig(ankle_pitch_gyro_gain=0.1, ankle_roll_gyro_gain=0.
                               tilt_filter_s=0.02)
 
 
+_FULL_STIFFNESS = np.ones(nao.JOINT_COUNT)
+_FULL_STIFFNESS.setflags(write=False)  # shared by every command (commands' arrays are never mutated)
+
+
 @dataclass(frozen=True)
 class EngineConfig:
     walk: WalkConfig = field(default_factory=WalkConfig)
@@ -212,7 +216,7 @@ class MotionEngine:
         elif self.refused is None:
             self._update_walk_request(request)
         support = None
-        stiffness = np.ones(nao.JOINT_COUNT)
+        stiffness = _FULL_STIFFNESS
         head_free = True
         if self.motion in ("falling", "fallen"):
             cmd = protective_command(frame)

@@ -12,7 +12,7 @@ from __future__ import annotations
 import numpy as np
 
 from robotstadium import kinematics, nao
-from robotstadium.motion.leg_kernels import leg_chain
+from robotstadium.motion.leg_kernels import leg_chain, legs_chain
 
 _LEG_LINKS = ("Pelvis", "Hip", "Thigh", "Tibia", "Ankle", "Foot")
 _LEG_JOINTS = ("HipYawPitch", "HipRoll", "HipPitch", "KneePitch", "AnklePitch", "AnkleRoll")
@@ -44,14 +44,21 @@ def _chain(prefix: str) -> dict[str, np.ndarray]:
 
 
 _CHAINS = {"left": _chain("L"), "right": _chain("R")}
+#: both chains' constants stacked (left, right) for leg_kernels.legs_chain
+_BOTH = tuple(np.array([_CHAINS["left"][key], _CHAINS["right"][key]]) for key in ("idx", "k", "k2", "offset", "mass", "com"))
+
+
+#: per leg, leg_chain's constants in its order, and the leg's mass
+_ARGS = {side: (tuple(c[key] for key in ("idx", "k", "k2", "offset", "mass", "com")), c["total_mass"])
+         for side, c in _CHAINS.items()}
 
 
 def _leg(q: np.ndarray, side: str) -> tuple[np.ndarray, np.ndarray, float]:
     """(sole transform, mass moment sum(m * c), mass) of one leg in the torso frame."""
-    c = _CHAINS[side]
-    a = np.ascontiguousarray(np.asarray(q, float)[c["idx"]])
-    sole, moment = leg_chain(a, c["k"], c["k2"], c["offset"], c["mass"], c["com"], nao.FOOT_HEIGHT_M)
-    return sole, moment, c["total_mass"]
+    (idx, *constants), mass = _ARGS[side]
+    a = np.asarray(q, float)[idx]  # a fancy index: a new contiguous array
+    sole, moment = leg_chain(a, *constants, nao.FOOT_HEIGHT_M)
+    return sole, moment, mass
 
 
 class LegKinematics:
@@ -80,10 +87,9 @@ class LegKinematics:
         return _leg(q, side)[0]
 
     def soles_and_com(self, q: np.ndarray) -> tuple[dict[str, np.ndarray], np.ndarray]:
-        left, m_left, _ = _leg(q, "left")
-        right, m_right, _ = _leg(q, "right")
-        com = (self._upper(q) + m_left + m_right) / nao.TOTAL_MASS_KG
-        return {"left": left, "right": right}, com
+        soles, moments = legs_chain(np.asarray(q, float), *_BOTH, nao.FOOT_HEIGHT_M)
+        com = (self._upper(q) + moments[0] + moments[1]) / nao.TOTAL_MASS_KG
+        return {"left": soles[0], "right": soles[1]}, com
 
     def centre_of_mass(self, q: np.ndarray) -> np.ndarray:
         return self.soles_and_com(q)[1]

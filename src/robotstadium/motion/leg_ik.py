@@ -49,6 +49,11 @@ _RIGHT_INDEX = np.array([nao.JOINT_INDEX[n] for n in nao.RIGHT_LEG])
 #: leg joints in JOINT_NAMES order (LHipYawPitch stands for both hips' shared motor)
 _LEG_NAMES = tuple(n for n in nao.JOINT_NAMES if n in set(nao.LEFT_LEG) | set(nao.RIGHT_LEG))
 _LEG_INDEX = np.array([nao.JOINT_INDEX[n] for n in _LEG_NAMES])
+#: what leg_kernels.solve_legs takes per leg (left, right): hip points, HipYawPitch axes, joint indices
+_HIPS = np.array([LEGS["left"].hip_m, LEGS["right"].hip_m])
+_AXES = np.array([LEGS["left"].hyp_axis, LEGS["right"].hyp_axis])
+_LEGS_INDEX = np.array([_LEFT_INDEX, _RIGHT_INDEX])
+_SUPPORT = {"left": 0, "right": 1}  # the exact leg; anything else: the mean of both exact angles
 
 
 @dataclass(frozen=True)
@@ -67,12 +72,19 @@ class LegSolution:
                 self.knee_pitch_rad, self.ankle_pitch_rad, self.ankle_roll_rad)
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)
 class LegsSolution:
     joint_angles_rad: np.ndarray  # (21,) the input pose with both legs replaced
-    left: LegSolution
-    right: LegSolution
+    legs: np.ndarray  # (2, 8) the left and the right leg's LegSolution values, in its field order
     clamped_joints: tuple[str, ...] = ()  # leg joints that the limits cut
+
+    @property
+    def left(self) -> LegSolution:
+        return LegSolution(*self.legs[0].tolist())
+
+    @property
+    def right(self) -> LegSolution:
+        return LegSolution(*self.legs[1].tolist())
 
 
 def exact_hip_yaw_pitch(side: str, sole_in_torso: np.ndarray) -> float:
@@ -115,16 +127,11 @@ def solve_legs(
 
     support=None uses the mean of the two exact angles (both feet share the yaw error);
     "left"/"right" makes that leg exact (the stance foot must not twist on the ground).
+    Compiled in one call (leg_kernels.solve_legs): the same kernels as solve_leg, then the limits.
     """
-    h_left = exact_hip_yaw_pitch("left", left_sole)
-    h_right = exact_hip_yaw_pitch("right", right_sole)
-    h = {"left": h_left, "right": h_right}.get(support or "", 0.5 * (h_left + h_right))
-    left = solve_leg("left", left_sole, h)
-    right = solve_leg("right", right_sole, h)
-    q = np.array(base_pose_rad, dtype=float)
-    q[_LEFT_INDEX] = left.angles()
-    q[_RIGHT_INDEX] = right.angles()
-    limited = nao.clamp_to_limits(q)
-    cut = np.flatnonzero(limited[_LEG_INDEX] != q[_LEG_INDEX])
-    clamped = tuple(_LEG_NAMES[i] for i in cut)
-    return LegsSolution(limited, left, right, clamped)
+    limited, legs, cut = kernels.solve_legs(
+        np.asarray(base_pose_rad, dtype=float), _HIPS, _AXES, _as_matrix(left_sole), _as_matrix(right_sole),
+        _SUPPORT.get(support or "", -1), L_THIGH_M, L_TIBIA_M, nao.FOOT_HEIGHT_M, _LEGS_INDEX, _LEG_INDEX,
+        nao.JOINT_LOWER_RAD, nao.JOINT_UPPER_RAD)
+    clamped = tuple(_LEG_NAMES[i] for i in np.flatnonzero(cut)) if cut.any() else ()
+    return LegsSolution(limited, legs, clamped)

@@ -127,3 +127,61 @@ def solve_leg(hip_m, hyp_axis, sole, h, thigh_m, tibia_m, foot_height_m):
     delta = _mm(reached.T.copy(), m)
     yaw_error = math.atan2(delta[1, 0], delta[0, 0])
     return h, roll, pitch, knee, ankle_pitch, ankle_roll, yaw_error, reach_error
+
+
+@njit(cache=True)
+def legs_chain(q, idx, k, k2, offset, mass, com, foot_height_m):
+    """Both legs' `leg_chain` from the whole joint array q: (soles (2, 4, 4), mass moments (2, 3));
+    idx (2, 6) are each leg's indices into q, the rest leg_chain's constants stacked per leg."""
+    soles = np.empty((2, 4, 4))
+    moments = np.empty((2, 3))
+    a = np.empty(6)
+    for leg in range(2):
+        for i in range(6):
+            a[i] = q[idx[leg, i]]
+        sole, moment = leg_chain(a, k[leg], k2[leg], offset[leg], mass[leg], com[leg], foot_height_m)
+        soles[leg] = sole
+        moments[leg] = moment
+    return soles, moments
+
+
+@njit(cache=True)
+def solve_legs(base, hips, axes, left_sole, right_sole, support, thigh_m, tibia_m, foot_height_m,
+               leg_index, checked, lower, upper):
+    """Both legs with the shared HipYawPitch (see leg_ik.solve_legs), one call for the 100 Hz loop.
+
+    support: 0 left, 1 right (that leg exact), else the mean of the two exact angles. hips, axes:
+    (2, 3) per leg; leg_index (2, 6) each leg's joints in the 21-joint array; checked: the leg
+    joints whose clamping is reported. Returns (the base pose with both legs put in and clipped
+    into [lower, upper] as np.clip does, (2, 8) the legs' solve_leg values, per checked joint
+    whether the limits cut it)."""
+    h_left = exact_hip_yaw_pitch(hips[0], axes[0], left_sole, foot_height_m)
+    h_right = exact_hip_yaw_pitch(hips[1], axes[1], right_sole, foot_height_m)
+    if support == 0:
+        h = h_left
+    elif support == 1:
+        h = h_right
+    else:
+        h = 0.5 * (h_left + h_right)
+    legs = np.empty((2, 8))
+    for leg in range(2):
+        sole = left_sole if leg == 0 else right_sole
+        values = solve_leg(hips[leg], axes[leg], sole, h, thigh_m, tibia_m, foot_height_m)
+        for i in range(8):
+            legs[leg, i] = values[i]
+    q = base.copy()
+    for leg in range(2):
+        for i in range(6):
+            q[leg_index[leg, i]] = legs[leg, i]
+    limited = q.copy()
+    for i in range(q.shape[0]):
+        v = q[i]  # np.clip's order of tests: NaN stays NaN, a tie keeps the limit
+        if v == v and not v > lower[i]:
+            v = lower[i]
+        if v == v and not v < upper[i]:
+            v = upper[i]
+        limited[i] = v
+    cut = np.empty(checked.shape[0], np.bool_)
+    for j in range(checked.shape[0]):
+        cut[j] = limited[checked[j]] != q[checked[j]]
+    return limited, legs, cut

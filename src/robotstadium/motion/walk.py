@@ -375,7 +375,7 @@ class WalkGenerator:
         for _ in range(cfg.com_iterations):
             com_w = rot @ self.com_offset
             torso = kinematics.transform(rot, (com_xy[0] - com_w[0], com_xy[1] - com_w[1], height))
-            inv = np.linalg.inv(torso)
+            inv = kinematics.inverse_transform(torso)
             sol = solve_legs(self.base_pose, inv @ foot_l, inv @ foot_r)
             self.com_offset = self.kin.centre_of_mass(sol.joint_angles_rad)
         self._torso_plan = Pose2D(float(torso[0, 3]), float(torso[1, 3]), yaw)

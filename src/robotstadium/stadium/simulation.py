@@ -89,7 +89,6 @@ class Simulation:
         self.substeps = int(round(config.control_timestep_s / self.model.opt.timestep))
         self._dt = self.model.opt.timestep
         self._max_delta = nao.JOINT_MAX_SPEED_RADPS * self._dt
-        self._noise_scale = np.array([config.accelerometer_noise_mps2, config.gyro_noise_radps]).reshape(2, 1, 1)
         self._index_model()
         self.contacts = ContactWatch(self.model)
         self._nominal = (self.model.body_mass.copy(), self.model.body_inertia.copy(),
@@ -301,10 +300,10 @@ class Simulation:
         sd = self.data.sensordata
         n = self.robot_count
         q_all = sd[self._s_joint]
-        # one draw for both: the accelerometers' n x 3 values, then the gyros' (as two calls drew them)
-        noise = self.rng.normal(0.0, self._noise_scale, (2, n, 3))
-        acc_all = (sd[self._s_acc_idx] + noise[0]).clip(-nao.ACCELEROMETER_RANGE_MPS2, nao.ACCELEROMETER_RANGE_MPS2)
-        gyro_all = (sd[self._s_gyro_idx] + noise[1]).clip(-nao.GYRO_RANGE_RADPS, nao.GYRO_RANGE_RADPS)
+        acc_all = (sd[self._s_acc_idx] + self.rng.normal(0, self.config.accelerometer_noise_mps2, (n, 3))).clip(
+            -nao.ACCELEROMETER_RANGE_MPS2, nao.ACCELEROMETER_RANGE_MPS2)
+        gyro_all = (sd[self._s_gyro_idx] + self.rng.normal(0, self.config.gyro_noise_radps, (n, 3))).clip(
+            -nao.GYRO_RANGE_RADPS, nao.GYRO_RANGE_RADPS)
         fsr_all = sd[self._s_fsr].clip(0.0, nao.FSR_MAX_N)
         quats = sd[self._s_quat_idx].tolist()
         frames = []
