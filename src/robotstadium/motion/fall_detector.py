@@ -51,8 +51,8 @@ def up_vector(roll_rad: float, pitch_rad: float) -> np.ndarray:
 
 def tilt_rad(frame: SensorFrame) -> float:
     """Angle between the torso's z axis and the vertical."""
-    u = up_vector(frame.inertial_roll_rad, frame.inertial_pitch_rad)
-    return math.acos(max(-1.0, min(1.0, float(u[2]))))
+    up_z = math.cos(frame.inertial_roll_rad) * math.cos(frame.inertial_pitch_rad)  # up_vector(...)[2]
+    return math.acos(max(-1.0, min(1.0, up_z)))
 
 
 class FallDetector:
@@ -94,7 +94,9 @@ class FallDetector:
         c = self.config
         self._filter_accel(frame)
         tilt = tilt_rad(frame)
-        rate = float(np.linalg.norm(np.asarray(frame.gyro_radps)[:2]))
+        rates = np.asarray(frame.gyro_radps)[:2]
+        # np.linalg.norm's own sum and root for float64, without the cost of its call
+        rate = math.sqrt(rates.dot(rates)) if rates.dtype == np.float64 else float(np.linalg.norm(rates))
         t = frame.time_s
         new = self.state
 

@@ -175,10 +175,10 @@ def solve_legs(base, hips, axes, left_sole, right_sole, support, thigh_m, tibia_
             q[leg_index[leg, i]] = legs[leg, i]
     limited = q.copy()
     for i in range(q.shape[0]):
-        v = q[i]  # np.clip's order of tests: NaN stays NaN, a tie keeps the limit
-        if v == v and not v > lower[i]:
+        v = q[i]  # as np.clip: NaN stays NaN, a value equal to a limit stays itself (-0.0 too)
+        if v < lower[i]:
             v = lower[i]
-        if v == v and not v < upper[i]:
+        if v > upper[i]:
             v = upper[i]
         limited[i] = v
     cut = np.empty(checked.shape[0], np.bool_)

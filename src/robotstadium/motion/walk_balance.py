@@ -46,6 +46,17 @@ class BalanceAdjust:
 _IDX = {n: nao.JOINT_INDEX[n] for n in nao.JOINT_NAMES}
 
 
+def _clip(value: float, lim: float) -> float:
+    """float(np.clip(value, -lim, lim)) without NumPy's call on a scalar (NaN stays NaN, a value
+    equal to a limit stays itself, -0.0 too, as in np.clip)."""
+    value = float(value)
+    if value < -lim:
+        value = -lim
+    if value > lim:
+        value = lim
+    return float(value)
+
+
 class BalanceFeedback:
     def __init__(self, config: BalanceConfig = BalanceConfig(), dt_s: float = nao.CONTROL_PERIOD_S) -> None:
         self.config = config
@@ -67,7 +78,7 @@ class BalanceFeedback:
         pitch = cfg.ankle_pitch_gyro_gain * self.gyro[1] + cfg.ankle_pitch_tilt_gain * self.tilt[1]
         roll = cfg.ankle_roll_gyro_gain * self.gyro[0] + cfg.ankle_roll_tilt_gain * self.tilt[0]
         hip = cfg.hip_roll_gyro_gain * self.gyro[0]
-        return BalanceAdjust(float(np.clip(pitch, -lim, lim)), float(np.clip(roll, -lim, lim)), float(np.clip(hip, -lim, lim)))
+        return BalanceAdjust(_clip(pitch, lim), _clip(roll, lim), _clip(hip, lim))
 
     def apply(self, q: np.ndarray, adjust: BalanceAdjust, swinging: str | None) -> np.ndarray:
         """Add the corrections to the stance leg(s): both in double support, one in single."""

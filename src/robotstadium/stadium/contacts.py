@@ -40,7 +40,8 @@ def robot_of_geom(model: mujoco.MjModel) -> np.ndarray:
 
 
 class ContactWatch:
-    """`observe` after each physics step; `begin_tick` before a control tick's steps."""
+    """`begin_tick` before a control tick's steps, then `observe` after each of them (where
+    begin_tick says it is needed), `end_tick` after the last."""
 
     def __init__(self, model: mujoco.MjModel) -> None:
         #: for every geom the robot it belongs to, or -1 (a list: read per contact in Python)
@@ -61,10 +62,12 @@ class ContactWatch:
         self._pairs: set[tuple[int, int]] = set()
         self._watching = True  # whether this tick's contacts are read
 
-    def begin_tick(self, data: mujoco.MjData) -> None:
+    def begin_tick(self, data: mujoco.MjData) -> bool:
+        """Whether this tick's steps need `observe` (False: no contact it watches can happen)."""
         self._pairs = set()
         self._watching = contacts_possible(data.geom_xpos, self._rbound, self._robot_of, self._robot_count,
                                            self._ball, self._reach_m)
+        return self._watching
 
     def end_tick(self) -> None:
         self.robot_pairs = frozenset(self._pairs)

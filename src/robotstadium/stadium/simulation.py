@@ -275,14 +275,15 @@ class Simulation:
             ramp = np.empty((self.substeps, *desired.shape))
             kernels.ramp_set_points(self._ctrl_target, desired, self._max_delta, ramp)
             self._ctrl_target = ramp[-1].copy()
-        self.contacts.begin_tick(d)
-        observe = self.contacts.observe
+        watch = self.contacts.begin_tick(d)
         for k in range(self.substeps):
             if not steady:
                 d.ctrl[self._act] = ramp[k]
-                self._apply_pushes(dt)
+                if self._pushes or self._forces_on:  # else nothing pushes and the forces were cleared
+                    self._apply_pushes(dt)
             mujoco.mj_step(m, d)
-            observe(d, self.time_s + (k + 1) * dt)
+            if watch:
+                self.contacts.observe(d, self.time_s + (k + 1) * dt)
         self.contacts.end_tick()
         self.time_s += self.substeps * dt
         self._check_stable()
@@ -358,8 +359,7 @@ class Simulation:
         self._pushes.append((robot, np.asarray(force_n, float), self.time_s + duration_s))
 
     def _apply_pushes(self, dt: float) -> None:
-        if not self._pushes and not self._forces_on:
-            return  # nothing pushes and the forces were cleared
+        """The live pushes' forces on the torsos (each substep while a push is live or forces remain)."""
         xf = self.data.xfrc_applied
         xf[self._torso_body, :3] = 0.0
         self._forces_on = bool(self._pushes)
