@@ -69,16 +69,41 @@ def test_a_robot_pushed_onto_its_back_rolls_onto_its_front_and_stands_up(sim):
     assert trial.attempts == 2  # the roll, then the get-up from the front
 
 
-def _lying_frame(time_s: float, pitch_rad: float) -> SensorFrame:
-    return SensorFrame(time_s, STAND_POSE_RAD.copy(), np.array([0.0, 0.0, 9.81]), np.zeros(3), 0.0, pitch_rad,
+def _lying_frame(time_s: float, pitch_rad: float, roll_rad: float = 0.0) -> SensorFrame:
+    return SensorFrame(time_s, STAND_POSE_RAD.copy(), np.array([0.0, 0.0, 9.81]), np.zeros(3), roll_rad, pitch_rad,
                        np.zeros(len(nao.FSR_NAMES)))
 
 
-def _play(get_up: GetUp, t: float, seconds: float, state: str, pitch_rad: float) -> float:
+def _play(get_up: GetUp, t: float, seconds: float, state: str, pitch_rad: float, roll_rad: float = 0.0) -> float:
     for _ in range(int(round(seconds / 0.01))):
-        get_up.step(_lying_frame(t, pitch_rad), state)
+        get_up.step(_lying_frame(t, pitch_rad, roll_rad), state)
         t += 0.01
     return t
+
+
+@pytest.mark.parametrize("roll_rad", [1.5, -1.5])
+def test_a_roll_that_stalls_on_a_flank_is_followed_by_a_push_off_with_the_lower_arm(roll_rad):
+    get_up = GetUp()
+    get_up.start(_lying_frame(0.0, -1.5), "fallen_back")
+    t = _play(get_up, 0.0, 0.5, "fallen_back", -1.5)
+    assert get_up.motion_name == "roll_over_back" and get_up.attempts == 1
+    while get_up.attempts == 1 and t < 10.0:  # the roll plays and ends on a flank
+        t = _play(get_up, t, 0.1, "fallen_back", 0.0, roll_rad)
+    assert get_up.motion_name == "push_off_flank" and get_up.attempts == 2
+    push = get_up._player.motion
+    # roll > 0: the left side up, so the right arm is the lower one and pushes (mirrored otherwise)
+    lower = nao.JOINT_INDEX["RShoulderRoll" if roll_rad > 0 else "LShoulderRoll"]
+    assert abs(push.keyframes[-1].angles_rad[lower]) == pytest.approx(math.radians(76.0))
+    while get_up.attempts == 2 and t < 20.0:  # the push ends with the robot still on the flank
+        t = _play(get_up, t, 0.1, "fallen_back", 0.0, roll_rad)
+    assert get_up.motion_name == "roll_over_back"  # not a second push in a row
+
+
+def test_a_robot_lying_on_a_flank_after_its_fall_rolls_rather_than_pushes():
+    get_up = GetUp()
+    get_up.start(_lying_frame(0.0, 0.0, 1.5), "fallen_back")
+    _play(get_up, 0.0, 0.5, "fallen_back", 0.0, 1.5)
+    assert get_up.motion_name == "roll_over_back"
 
 
 def test_a_rise_from_the_front_that_tips_over_backwards_rolls_over_at_once():

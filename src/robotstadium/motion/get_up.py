@@ -33,7 +33,7 @@ from robotstadium.representations import ActuatorCommand, FallState, SensorFrame
 
 #: Motions that only turn the robot over: after one, the next motion starts once the robot has
 #: lain for `roll_settle_s` (there is no "upright" to wait for).
-ROLLS = ("roll_over_front", "roll_over_back")
+ROLLS = ("roll_over_front", "roll_over_back", "push_off_flank")
 
 
 @dataclass(frozen=True)
@@ -53,6 +53,11 @@ class GetUpConfig:
     #: roll at once (it used to play its last seconds of keyframes on the back, then wait)
     tipped_back_s: float = 0.3
     flank_up_y: float = 0.7  # lying on a flank: "up" this close to the torso's y axis
+    #: left on a flank by a motion (a roll that stalled half way), push off the ground with the
+    #: lower arm onto the front (`push_off_flank`) rather than roll again: from the back, the roll
+    #: passes the flank and stopped there in about one try in three, and rolling again from the
+    #: flank first rolls the robot back onto its back
+    push_off_flank: bool = True
     # Balance while rising on the feet: the keyframes put the centre of mass over the feet for the
     # nominal robot, but a robot that landed a little differently rises a little off; the ankles
     # move the centre of mass back over the feet (a keyframed rise alone tipped back in 1 of 10).
@@ -114,9 +119,17 @@ class GetUp:
         return self.motion_name or "settling"
 
     def _begin(self, frame: SensorFrame, fall_state: FallState) -> None:
-        self.motion_name = motion_for(fall_state, self.config)
         up = up_vector(frame.inertial_roll_rad, frame.inertial_pitch_rad)
-        if self.motion_name == "get_up_front" and self.config.roll_over_when_back and abs(up[1]) > self.config.flank_up_y:
+        on_flank = abs(up[1]) > self.config.flank_up_y
+        if on_flank and self.config.push_off_flank and self.attempts > 0 and self.motion_name != "push_off_flank":
+            # Only after a motion: it has laid the arms and legs out as the push expects (from the
+            # fall's protective posture, the push tipped the robot onto its back in 8 of 8 tries).
+            self.motion_name = "push_off_flank"
+            motion = _motion(self.motion_name) if up[1] > 0 else _mirrored(self.motion_name)  # the lower arm
+            self._play(frame, motion)
+            return
+        self.motion_name = motion_for(fall_state, self.config)
+        if self.motion_name == "get_up_front" and self.config.roll_over_when_back and on_flank:
             # Left on a flank by a roll (the detector calls it face down): the front get-up from
             # there throws the robot onto its back, so finish the roll first.
             self.motion_name = "roll_over_back"
@@ -133,6 +146,9 @@ class GetUp:
             self._rises_begun += 1
         if self.config.time_scale != 1.0 and self.motion_name not in ROLLS:
             motion = motion.scaled(self.config.time_scale)
+        self._play(frame, motion)
+
+    def _play(self, frame: SensorFrame, motion: KeyframeMotion) -> None:
         self._player = KeyframePlayer(motion, frame)
         self._motion_over_s = self._back_since_s = None
         self.attempts += 1
