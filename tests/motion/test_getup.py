@@ -10,6 +10,7 @@ import pytest
 from robotstadium import nao
 from robotstadium.tools.motion_bench_falls import FallTrialConfig, fall_trial
 from robotstadium.motion.get_up import GetUp, GetUpConfig, com_ahead_of_feet_m, motion_for
+from robotstadium.motion.keyframes import load_motion
 from robotstadium.tools.motion_bench_getups import get_up_after_push
 from robotstadium.motion.poses import STAND_POSE_RAD
 from robotstadium.representations import SensorFrame
@@ -58,8 +59,7 @@ def test_a_robot_pushed_onto_its_front_stands_up_over_its_feet(sim):
     trial = fall_trial(sim, "front", seed=2, config=ONE_GET_UP)
     assert trial.fell_side == "front" and trial.detected_as == "fallen_front"
     assert trial.stood_up, trial
-    # from this fall the quick rise tips over; the careful one (same poses, slower) then stands
-    assert trial.attempts == 2
+    assert trial.attempts == 1  # the quick rise, at its first try
 
 
 def test_a_robot_pushed_onto_its_back_rolls_onto_its_front_and_stands_up(sim):
@@ -115,6 +115,17 @@ def test_a_rise_from_the_front_that_tips_over_backwards_rolls_over_at_once():
     assert get_up.motion_name == "get_up_front"  # a moment on the back is not yet a tip-over
     _play(get_up, t, 0.1, "fallen_back", -1.5)
     assert get_up.motion_name == "roll_over_back" and get_up.attempts == 2
+
+
+def test_a_rise_that_leaves_the_robot_face_down_is_followed_by_the_careful_rise():
+    get_up = GetUp()
+    get_up.start(_lying_frame(0.0, 1.5), "fallen_front")
+    t = _play(get_up, 0.0, 0.5, "fallen_front", 1.5)
+    assert get_up._player.motion.name == "get_up_front"
+    while get_up.attempts == 1 and t < 20.0:  # the rise plays and ends with the robot still face down
+        t = _play(get_up, t, 0.1, "fallen_front", 1.5)
+    assert get_up.motion_name == "get_up_front" and get_up._player.motion.name == "get_up_front_careful"
+    assert get_up._player.motion.duration_s > 1.5 * load_motion("get_up_front").duration_s
 
 
 def test_a_roll_that_leaves_the_robot_on_its_back_is_tried_over_the_other_shoulder():

@@ -46,7 +46,7 @@ class GetUpConfig:
     #: fall, where the careful one stands at its first try
     careful_after_rises: int = 1
     time_scale: float = 1.0  # every keyframe of a rise (not of a roll) takes this times its time
-    settle_s: float = 0.3  # lie still this long before starting (the bounce after the impact)
+    settle_s: float = 0.1  # lie still this long before starting (the bounce after the impact)
     upright_wait_s: float = 0.6  # after the motion, time for the detector to confirm "upright"
     roll_settle_s: float = 0.4  # after a roll, time to come to rest before the get-up starts
     #: a rise from the front that leaves the robot lying on its back this long is given up for a
