@@ -255,3 +255,33 @@ def test_a_robot_lifted_upright_from_its_fall_posture_gets_its_motion_back():
     inputs = BehaviorInputs(0.0, None, player.pose, player.ball, player.status)
     player.decide(_frame(0.0), inputs)
     assert player.motion.motion == "stand"
+
+
+def test_a_stand_while_walking_fast_slows_the_walk_down_first():
+    player, w = _player(), TeamPlayerConfig(11, 2, 0).walk
+    pose = RobotPose(0.0, 0.0, 0.0, 0.1, 0.1, True)  # facing the spot 2 m ahead: full speed wanted
+    for _ in range(60):
+        player._now_s += 0.02
+        walking = player._mine(player._go_to(pose, (2.0, 0.0), 0.0))
+    assert walking.kind == "walk" and walking.vx_mps > 0.1
+    speeds = []
+    for _ in range(60):  # now a stand is wanted (SET, say)
+        player._now_s += 0.02
+        request = player._mine(MotionRequest("stand"))
+        speeds.append(request.vx_mps if request.kind == "walk" else None)
+    slowing = [v for v in speeds if v is not None]
+    assert slowing and speeds[-1] is None  # slowed down, then stood
+    assert all(b < a and a - b <= w.accel_mps2 * 0.02 + 1e-9 for a, b in zip([walking.vx_mps] + slowing, slowing))
+    assert speeds.index(None) == len(slowing)  # no walk again once standing
+    assert request.request_id != walking.request_id
+
+
+def test_in_the_half_time_break_the_player_knows_it_is_carried_to_its_start_spot_of_the_new_half():
+    player = _player()
+    first = (player.self_locator.pose.x_m, player.self_locator.pose.y_m)
+    assert first == pytest.approx(team_setup.start_spot(3, 2, True)[:2], abs=0.05)
+    second_half = PacketBuilder(SETUP).build(GameState.INITIAL, first_half=False)
+    request = _tick(player, 100.0, [second_half])
+    pose = player.self_locator.pose
+    assert request.kind == "stand" and (pose.x_m, pose.y_m) == pytest.approx(team_setup.start_spot(3, 2, False)[:2], abs=0.05)
+    assert pose.x_m > 0  # team 0 defends the +x half after the swap

@@ -7,8 +7,9 @@
     position · penalised: stand still · FINISHED: stop.
 
 The team player knows the game only from the packets it receives (never the referee object).
-Its touch-line spots are set-up knowledge (team_setup.py): it starts on one, and while penalised
-it stands on one, so its self-locator is put there (it cannot sense being carried).
+Its touch-line spots are set-up knowledge (team_setup.py): it starts on one, in the half-time
+break it is carried to the one of the new half, and while penalised it stands on one, so its
+self-locator is put there (it cannot sense being carried).
 """
 
 from __future__ import annotations
@@ -65,6 +66,9 @@ class TeamPlayerConfig:
     arrive_rad: float = 0.25
     leave_m: float = 0.30  # a standing robot walks again only beyond this (no dithering)
     leave_rad: float = 0.6
+    #: a stand asked for while walking faster than this first slows the walk down (_stop_gently)
+    stop_below_mps: float = 0.03
+    stop_below_radps: float = 0.15
     heading_deadband_rad: float = math.radians(10.0)  # walking to a spot, smaller errors are left alone
     spot_std_xy_m: float = 0.10  # how well the referee's hand puts a robot on its spot
     spot_std_theta_rad: float = 0.15
@@ -128,7 +132,7 @@ class TeamPlayer(Player):
         self.obstacles: tuple = ()
         self._walk_target: tuple[float, float] | None = None
         self._now_s = 0.0
-        self._layer_walk: tuple[float, float, float, float] | None = None  # (vx, vy, vtheta, time) last sent
+        self._last_sent_s = 0.0
         self._settle_until_s = -math.inf  # no walk of the layer's own before a kick or a get-up has settled
         self.glance = HeadGlance(self.field, c.glance)
         if c.start_pose is not None:
@@ -220,13 +224,19 @@ class TeamPlayer(Player):
             spot = team_setup.removal_spot(self.team_config.players_per_team, self.team_config.player_number,
                                            decision.attack_positive_x, self.touch_line_spots)
             self._put_at(spot)
-            return self._mine(self._stand(head=HeadRequest("fixed")))
+            return self._mine(self._stand(head=HeadRequest("fixed")), gently=False)  # lifted off the field
         if decision.action == "stop":
+            return self._mine(self._stand(head=HeadRequest("fixed")))
+        if decision.state_name == "INITIAL" and not game.first_half:
+            # the half-time break: the referee's hand carries us to our start spot of the new half
+            spot = team_setup.start_spot(self.team_config.players_per_team, self.team_config.player_number,
+                                         decision.attack_positive_x, self.touch_line_spots)
+            self._put_at(spot)
             return self._mine(self._stand(head=HeadRequest("fixed")))
         if decision.action == "play":
             return self._play(t, inputs, decision)
         if inputs.motion.fallen != "upright":
-            return self._mine(MotionRequest("get_up") if self.can_get_up else self._stand())
+            return self._mine(MotionRequest("get_up") if self.can_get_up else self._stand(), gently=False)
         if decision.action in ("go_to_kickoff_position", "re_enter") and decision.target is not None:
             target = decision.target
             request = self._go_to(inputs.pose, (target.x_m, target.y_m), target.theta_rad)
@@ -264,7 +274,7 @@ class TeamPlayer(Player):
         if self.role == "striker" and decision.may_play_ball:
             return self._theirs(self.behavior.step(inputs)[0])
         if inputs.motion.fallen != "upright":
-            return self._mine(MotionRequest("get_up") if self.can_get_up else self._stand())
+            return self._mine(MotionRequest("get_up") if self.can_get_up else self._stand(), gently=False)
         if not decision.may_play_ball:
             return self._mine(self._stand())
         ball = team_ball(inputs.ball, heard, t, self.team_config.roles)
@@ -327,22 +337,38 @@ class TeamPlayer(Player):
             vx, vy, vth = 0.0, 0.0, max(-w.max_vtheta_radps, min(w.max_vtheta_radps, w.turn_gain_per_s * turn))
         return self._ramped_walk(vx, vy, vth)
 
-    def _ramped_walk(self, vx: float, vy: float, vth: float) -> MotionRequest:
-        """The layer's walks start and change speed as gently as the automata's (kick_approach.walk),
-        and wait for a kick or a get-up to settle: a full-rate turn from a standstill, or just
-        after a kick, toppled the supporter with nobody near."""
+    def _ramped_walk(self, vx: float, vy: float, vth: float,
+                     head: HeadRequest = HeadRequest("sweep", pitch_rad=0.3)) -> MotionRequest:
+        """The layer's walks start, change speed and stop as gently as the automata's
+        (kick_approach.walk), from whatever the engine walks now (an automaton's walk too), and wait
+        for a kick or a get-up to settle: a full-rate turn from a standstill, or just after a kick,
+        toppled the supporter with nobody near."""
         t, w = self._now_s, self.team_config.walk
         if t < self._settle_until_s:
-            self._layer_walk = None
-            return self._stand(head=HeadRequest("sweep", pitch_rad=0.3))
-        last = self._last_sent
-        walking = self._layer_walk is not None and self._last_was_mine and last is not None and last.kind == "walk"
-        px, py, pth, pt = self._layer_walk if walking else (0.0, 0.0, 0.0, t)
+            return self._stand(head=head)
+        px, py, pth, pt = self._walking_at()
         linear, angular = w.accel_mps2 * (t - pt), w.angular_accel_radps2 * (t - pt)
         vx, vy = (min(max(v, p - linear), p + linear) for v, p in ((vx, px), (vy, py)))
         vth = min(max(vth, pth - angular), pth + angular)
-        self._layer_walk = (vx, vy, vth, t)
-        return MotionRequest("walk", vx_mps=vx, vy_mps=vy, vtheta_radps=vth, head=HeadRequest("sweep", pitch_rad=0.3))
+        return MotionRequest("walk", vx_mps=vx, vy_mps=vy, vtheta_radps=vth, head=head)
+
+    def _walking_at(self) -> tuple[float, float, float, float]:
+        """(vx, vy, vtheta, time sent) of the walk last asked for (ours or an automaton's); zeros
+        now after anything else."""
+        last = self._last_sent
+        if last is not None and last.kind == "walk":
+            return last.vx_mps, last.vy_mps, last.vtheta_radps, self._last_sent_s
+        return 0.0, 0.0, 0.0, self._now_s
+
+    def _stop_gently(self, request: MotionRequest) -> MotionRequest:
+        """A stand while the engine still walks faster than `stop_below` becomes a walk slowing
+        down at the walk's own rates: the walk's stop puts the feet together within a step, and
+        from full speed that toppled robots."""
+        vx, vy, vth, _ = self._walking_at()
+        c = self.team_config
+        if request.kind != "stand" or (math.hypot(vx, vy) <= c.stop_below_mps and abs(vth) <= c.stop_below_radps):
+            return request
+        return self._ramped_walk(0.0, 0.0, 0.0, head=request.head)
 
     def _near(self, pose: RobotPose, xy: tuple[float, float], radius_m: float) -> bool:
         return pose.valid and math.hypot(pose.x_m - xy[0], pose.y_m - xy[1]) < radius_m
@@ -351,10 +377,12 @@ class TeamPlayer(Player):
     def _stand(head: HeadRequest = HeadRequest("sweep", pitch_rad=0.35)) -> MotionRequest:
         return MotionRequest("stand", head=head)
 
-    def _mine(self, request: MotionRequest) -> MotionRequest:
+    def _mine(self, request: MotionRequest, gently: bool = True) -> MotionRequest:
         """Ids for the layer's own requests: a new id whenever the motion changes (the engine starts
         a request only on a new id); a walk keeps its id while its velocities change (it steers);
-        a walk the engine reports finished is renewed."""
+        a walk the engine reports finished is renewed. A stand stops the walk gently first."""
+        if gently:
+            request = self._stop_gently(request)
         last = self._last_sent
         same = (self._last_was_mine and last is not None and last.kind == request.kind
                 and (request.kind == "walk" or last == replace(request, request_id=last.request_id)))
@@ -362,14 +390,14 @@ class TeamPlayer(Player):
         if not same or renew:
             self._my_id += 1
         request = replace(request, request_id=self._my_id)
-        self._last_sent, self._last_was_mine = request, True
+        self._last_sent, self._last_was_mine, self._last_sent_s = request, True, self._now_s
         return request
 
     def _theirs(self, request: MotionRequest) -> MotionRequest:
         """An automaton's request, passed on; a get-up without its motion data becomes a wait."""
         if request.kind == "get_up" and not self.can_get_up:
-            return self._mine(self._stand())
-        self._last_sent, self._last_was_mine = request, False
+            return self._mine(self._stand(), gently=False)  # lying: nothing to slow down
+        self._last_sent, self._last_was_mine, self._last_sent_s = request, False, self._now_s
         return request
 
     # --- what the robot sends --------------------------------------------------------------------

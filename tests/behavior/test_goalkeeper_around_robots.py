@@ -53,3 +53,40 @@ def test_the_keeper_on_its_spot_stands_through_small_moves_of_the_ball_and_walks
     # it steps there without turning, or turns on the spot: never sideways and round at once
     assert all(abs(r.vtheta_radps) < 1e-9 or math.hypot(r.vx_mps, r.vy_mps) < 1e-9 for r in walks)
     assert math.dist((world.robot.x_m, world.robot.y_m), guard_spot(world.ball, DEFAULT_FIELD, "blue", C)) < C.reposition_beyond_m
+
+
+class _WithTeammate(ToyWorld):
+    """The toy world with one teammate the keeper knows of (from its team messages)."""
+
+    teammate: tuple[float, float] | None = None
+
+    def inputs(self):
+        from dataclasses import replace
+
+        inputs = super().inputs()
+        return inputs if self.teammate is None else replace(inputs, robots=((*self.teammate, True),))
+
+
+def test_the_keeper_leaves_a_ball_in_its_area_to_a_nearer_teammate_and_clears_it_once_it_is_gone():
+    world = _WithTeammate(RobotPose(-2.6, 0.0, 0.0), (-1.0, 0.0))
+    keeper = GoalkeeperBehavior()
+    run(world, keeper, lambda w, b: b.state == "G2" and w.time_s > 3.0, max_time_s=15.0)
+    world.ball = (-2.4, 0.6)
+    world.teammate = (-2.2, 0.7)  # the striker beside the ball, nearer it than the keeper
+    run(world, keeper, lambda w, b: False, max_time_s=world.time_s + 8.0)
+    assert keeper.counts["K6"] == 0 and keeper.state == "G2" and not world.kicks
+    world.teammate = (0.5, 0.0)  # gone up the field: the ball is the keeper's
+    run(world, keeper, lambda w, b: b.counts["K7"] > 0, max_time_s=world.time_s + 30.0)
+    assert keeper.counts["K6"] == 1 and world.kicks and world.kicks[0].hit
+
+
+def test_a_clearance_under_way_is_left_to_a_teammate_that_comes_nearer():
+    world = _WithTeammate(RobotPose(-2.6, 0.0, 0.0), (-1.0, 0.0))
+    keeper = GoalkeeperBehavior()
+    run(world, keeper, lambda w, b: b.state == "G2" and w.time_s > 3.0, max_time_s=15.0)
+    world.ball = (-2.45, 0.7)
+    run(world, keeper, lambda w, b: b.state == "G4", max_time_s=world.time_s + 5.0)
+    assert keeper.state == "G4"
+    world.teammate = (-2.35, 0.75)  # the striker arrives at the ball first
+    run(world, keeper, lambda w, b: b.state != "G4", max_time_s=world.time_s + 3.0)
+    assert keeper.log[-1].event == "K7" and keeper.log[-1].cause["reason"] == "teammate_nearer" and not world.kicks

@@ -137,6 +137,32 @@ def test_the_referee_removes_the_pusher_for_physical_contact():
     sim.world = _truth(0.0, [_robot(0.0, 0.0), _robot(0.3, 0.0, upright=False)])
     sim.time_s += 0.01
     ref.tick(sim)
-    assert ref.penalties[0][0] == Penalty.PHYSICAL_CONTACT and sim.placed == [0]
+    assert ref.penalties[0][0] == Penalty.PHYSICAL_CONTACT and sim.placed == []  # heard first, then lifted
+    for _ in range(round(ref.config.pickup_after_s / 0.01) + 1):
+        sim.time_s += 0.01
+        ref.tick(sim)
+    assert sim.placed == [0]
     assert any(e.kind == "pushing" and e.detail["pusher"] == 0 for e in ref.events)
     assert "PENALTY:1:1:PHYSICAL_CONTACT" in ref.gc_commands and len(ref.pushing.fouls) == 1
+
+
+def test_at_half_time_the_hand_carries_every_robot_to_its_start_spot_of_the_new_half():
+    from robotstadium import team_setup
+
+    sim = ScriptedSim()
+    sim.placed_at = {}
+    sim.place_robot = lambda r, p: sim.placed_at.__setitem__(r, (p.x_m, p.y_m, p.theta_rad))
+    cfg = RefereeConfig(initial_s=0.05, ready_s=0.05, set_s=0.05, half_s=0.1, players_per_team=1)
+    ref = Referee(cfg)
+    while not (ref.state == GameState.INITIAL and not ref.first_half):
+        sim.time_s += 0.01
+        ref.tick(sim)
+    half_time_s = sim.time_s
+    assert sim.placed_at == {}  # the robots hear it first
+    while ref.state == GameState.INITIAL:
+        sim.time_s += 0.01
+        ref.tick(sim)
+    assert sim.time_s - half_time_s == pytest.approx(cfg.half_time_s, abs=0.02) and ref.state == GameState.READY
+    # team 0 attacks blue (-x) now: it walks in from the touch line of the +x half
+    assert sim.placed_at == {0: team_setup.start_spot(1, 1, False), 1: team_setup.start_spot(1, 1, True)}
+    assert sim.placed_at[0][0] > 0 > sim.placed_at[1][0]

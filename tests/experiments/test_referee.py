@@ -130,6 +130,8 @@ def test_failed_get_up_attempts_do_not_reset_the_incapable_count(up_s, removed):
         t = round(t + 0.1, 1)
     assert (0 in ref.penalties) == removed
     if removed:
+        assert hand.placed == [] and list(ref.hand.pending) == [0]  # the hand comes a moment after the call
+        ref.hand.lift_due(hand, ref.hand.pending[0][0])
         assert [r for r, _ in hand.placed] == [0]
         event = next(e for e in ref.events if e.kind == "penalty")
         assert 20.0 <= event.time_s <= 21.0 and event.detail["why"] == "fallen too long"

@@ -2,7 +2,8 @@
 
 It stays in its goal area, stands on the line between the ball and its goal centre, side-steps
 to block a shot (a fast ball whose path crosses the goal mouth, from the ball filter's velocity)
-and clears a ball that lies in its area with a kick towards the opponents' goal.
+and clears a ball that lies in its area with a kick towards the opponents' goal, unless a teammate
+is nearer the ball (it plays it; the keeper guards).
 
 Same split as the field player's: a guard (`decide`) returns (event, cause) or None; an action
 (`act`) returns the MotionRequest. Sweeps, ball tracking, the kick stance and the get-up are the
@@ -21,7 +22,7 @@ from robotstadium.behavior.field_player_guards import (ball_cause, ball_seen_in_
 from robotstadium.behavior.geometry import field_to_robot
 from robotstadium.behavior.goalkeeper_config import (DEFAULT_GOALKEEPER, GoalkeeperConfig, field_sign, guard_spot,
                                                      in_goal_area, own_colour, predict_crossing,
-                                                     spot_clear_of_robots)
+                                                     spot_clear_of_robots, teammate_nearer_ball)
 from robotstadium.behavior.goalkeeper_table import GOALKEEPER_TABLE
 from robotstadium.behavior.inputs import BehaviorInputs
 from robotstadium.behavior.kick_approach import kick_request, step_to_kick, walk
@@ -67,14 +68,23 @@ def _leave_guard_or_clear(s: Situation, m: BehaviorMemory, c: GoalkeeperConfig, 
     if shot:
         return "K4", shot
     inside = s.ball_field is not None and in_goal_area(s.ball_field, field, own, c.area_entry_margin_m)
-    if s.state == "G2" and inside:
+    if s.state == "G2" and inside and not _teammate_plays(s, c, 0.0):
         return "K6", ball_cause(s)
+    if s.state == "G4" and m.phase != "kick" and _teammate_plays(s, c, c.yield_margin_m):
+        return "K7", {**ball_cause(s), "reason": "teammate_nearer"}
     if s.state == "G4" and s.ball_field is not None and not in_goal_area(s.ball_field, field, own,
                                                                          c.area_exit_margin_m):
         return "K7", {**ball_cause(s), "reason": "out_of_area"}
     if s.state == "G4" and m.phase == "kick" and s.motion_finished(m.request_id) and s.phase_time_s > 0.05:
         return "K7", {**ball_cause(s), "reason": "kicked", "foot": m.kick_foot}
     return None
+
+
+def _teammate_plays(s: Situation, c: GoalkeeperConfig, margin_m: float) -> bool:
+    """A teammate nearer the ball (by `margin_m`) plays it: the keeper guards instead of clearing."""
+    if not c.yield_to_teammate or s.ball_field is None or s.pose is None:
+        return False
+    return teammate_nearer_ball(s.ball_field, (s.pose.x_m, s.pose.y_m), s.robots, margin_m)
 
 
 def _leave_g3(s: Situation, m: BehaviorMemory, c: GoalkeeperConfig, field: FieldConfig) -> Fired | None:

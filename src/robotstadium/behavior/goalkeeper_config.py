@@ -34,6 +34,10 @@ class GoalkeeperConfig:
     ball_lost_s: float = 4.0
     #: a robot nearer the guard spot than this stands on it: the keeper takes another spot
     robot_clearance_m: float = 0.40
+    #: the keeper leaves a ball in its area to a teammate nearer to it (its own goals came from
+    #: both walking at it), and leaves a clearance when the teammate is nearer by this much
+    yield_to_teammate: bool = True
+    yield_margin_m: float = 0.2
     #: without a world-model pose the keeper assumes it started on its guard spot, facing the field
     assume_start_on_guard_spot: bool = True
     #: sweeps, head tracking, kick stance and walk gains are the field player's
@@ -99,6 +103,13 @@ def spot_clear_of_robots(spot: Point, robots, field: FieldConfig, own: GoalColou
             side = 1.0 if ry <= y else -1.0
             y = min(max(ry + side * c.robot_clearance_m, -y_max), y_max)
     return x, y
+
+
+def teammate_nearer_ball(ball: Point, me: Point, robots, margin_m: float) -> bool:
+    """Whether a teammate (robots: field frame (x, y, teammate)) is nearer `ball` than `me` by more
+    than `margin_m`: it is playing the ball."""
+    mine = math.dist(ball, me)
+    return any(mate and math.hypot(x - ball[0], y - ball[1]) + margin_m < mine for x, y, mate in robots)
 
 
 def predict_crossing(ball: Point, velocity: tuple[float, float], line_x_m: float,

@@ -24,8 +24,8 @@ EVENTS: dict[str, str] = {
     "K3": "ball is lost",
     "K4": "shot on goal (ball approaching fast)",
     "K5": "shot is over (ball stopped, blocked or passed)",
-    "K6": "ball in the goal area",
-    "K7": "ball cleared (kicked, or out of the goal area)",
+    "K6": "ball in the goal area, no teammate nearer it",
+    "K7": "ball cleared (kicked, or out of the goal area), or a teammate nearer it",
     "K8": "robot has fallen",
     "K9": "robot has stood up",
 }

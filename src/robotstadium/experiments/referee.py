@@ -1,11 +1,12 @@
 """The simulated GameController and referee of a match (ground truth, the referee's door only).
 
 INITIAL -> READY -> SET -> PLAYING -> (goal: READY, kick-off by the team that conceded) ...;
-two halves with the side swap (half-time skipped in simulation), FINISHED at the end or at a
+two halves with the side swap (of the half-time break only a short INITIAL is left, in which the
+referee's hand carries every robot to its start spot of the new half), FINISHED at the end or at a
 10-goal difference. The ball out is handled by `ball_rules` (throw-in, goal kick, corner).
 A robot fallen for too long (incapable) or off the field for too long is removed for 30 s: the
-referee's hand lifts it to the touch line of its own half, as the RobotStadium supervisor did, and
-it walks back in when unpenalised. Every 0.5 s the same 688-byte packets that the real
+referee's hand lifts it to the touch line of its own half a moment after the call, as the
+RobotStadium supervisor did, and it walks back in when unpenalised. Every 0.5 s the same 688-byte packets that the real
 GameController sends are handed to every robot through the simulator.
 """
 
@@ -13,7 +14,6 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field, replace
 
-from robotstadium import team_setup
 from robotstadium.experiments import ball_rules
 from robotstadium.experiments.fouls import PushingConfig, PushingJudge
 from robotstadium.field import DEFAULT_FIELD, FieldConfig
@@ -21,6 +21,7 @@ from robotstadium.gamecontroller.codec import PacketDecoder, decode_return_data
 from robotstadium.gamecontroller.constants import GameState, Penalty, ReturnMessage, SecondaryState
 from robotstadium.gamecontroller.sender import MatchSetup, PacketBuilder
 from robotstadium.gamecontroller.set_piece import SetPieceSequence, SetPieceTimings
+from robotstadium.experiments.referee_hand import RefereeHand
 
 
 @dataclass(frozen=True)
@@ -31,6 +32,12 @@ class RefereeConfig:
     set_s: float = 3.0
     packet_interval_s: float = 0.5
     removal_s: float = 30.0
+    #: the referee's hand lifts a robot this long after the call: by then the robot has heard it
+    #: and stopped (lifted mid-step, it was stood on one foot in a walking posture, and fell)
+    pickup_after_s: float = 1.5
+    #: the half-time break, all that is left of it: INITIAL, while the hand carries every robot to
+    #: its start spot of the new half (walking across, the teams ran into each other)
+    half_time_s: float = 5.0
     incapable_after_s: float = 20.0  # fallen this long without getting up: removed
     #: upright this long ends a fall; a get-up attempt that rises and falls back does not
     recovered_after_s: float = 2.0
@@ -74,6 +81,7 @@ class Referee:
         self._fallen_since: dict[int, float] = {}
         self._up_since: dict[int, float] = {}
         self._off_since: dict[int, float] = {}
+        self.hand = RefereeHand(config.players_per_team, config.field, config.pickup_after_s, self.team_of, self.attacks)
         self._last_touch_robot: int | None = None
         self._last_touch_s: float | None = None
         self._ball_placed_s = -1.0  # touches before the referee's hand last placed the ball are void
@@ -138,7 +146,8 @@ class Referee:
         if self.finished:
             self._send(sim, t)
             return
-        if self.state == GameState.INITIAL and t - self.state_since_s >= cfg.initial_s:
+        self.hand.lift_due(sim, t)
+        if self.state == GameState.INITIAL and t - self.state_since_s >= (cfg.initial_s if self.first_half else cfg.half_time_s):
             self._command(f"KICKOFF:{self.setup.team_numbers[self.kick_off_team_index]}")
             self._enter(GameState.READY, t)
         elif self.state == GameState.READY and t - self.state_since_s >= cfg.ready_s:
@@ -262,7 +271,7 @@ class Referee:
         self.penalties[r] = (penalty, t + self.config.removal_s)
         self._fallen_since.pop(r, None)
         self._off_since.pop(r, None)
-        self._sideline(sim, r)
+        self.hand.lift(sim, r, t, self.hand.removal_spot(r))
         player = r % self.config.players_per_team + 1
         self._event(t, "penalty", robot=r, team=self.team_of(r), player=player,
                     penalty=Penalty(penalty).name, why=why, seconds=self.config.removal_s)
@@ -271,19 +280,14 @@ class Referee:
         self._command(f"PENALTY:{self.setup.team_numbers[self.team_of(r)]}:{player}:{word.get(penalty, 'PICKUP')}")
 
     def _sideline(self, sim, r: int) -> None:
-        """The referee's hand: the robot stands on the touch line of its own half, facing in, on
-        the spot both it and the referee know (team_setup.removal_spot)."""
-        from robotstadium.stadium.simulation import Placement
-
-        team = self.team_of(r)
-        spot = team_setup.removal_spot(self.config.players_per_team, r % self.config.players_per_team + 1,
-                                       self.attacks(team) == "yellow", team_setup.touch_line_spots(self.config.field))
-        sim.place_robot(r, Placement(*spot))
+        """The referee's hand stands the robot on its removal spot now."""
+        self.hand.place(sim, r, self.hand.removal_spot(r))
 
     def _release_penalties(self, sim, t: float) -> None:
         for r, (penalty, until) in list(self.penalties.items()):
             if t >= until:
                 del self.penalties[r]
+                self.hand.cancel(r)  # released before the hand came: it stays where it is
                 self._event(t, "unpenalised", robot=r, team=self.team_of(r))
 
     def _end_half(self, sim, t: float) -> None:
@@ -295,9 +299,10 @@ class Referee:
             self.set_piece = None
             self._command("STATE:FINISH")
             self._command("STATE:SECOND-HALF")
-            self._command(f"KICKOFF:{self.setup.team_numbers[1]}")
             self._place_ball(sim, 0.0, 0.0)
-            self._enter(GameState.READY, t)
+            for r in range(2 * self.config.players_per_team):  # the sides are swapped now
+                self.hand.lift(sim, r, t, self.hand.removal_spot(r) if r in self.penalties else self.hand.start_spot(r))
+            self._enter(GameState.INITIAL, t)  # its end sends the kick-off and READY
         else:
             self._finish(t, "end of the second half")
 
