@@ -48,7 +48,8 @@ def team(context: PlayerContext, roles_enabled: bool = True):
                               team_index=context.team_index, players_per_team=context.players_per_team,
                               start_pose=context.start_pose, walk=tuning.walk, roles=tuning.roles,
                               roles_enabled=roles_enabled,
-                              relay_gamecontroller_packets=tuning.relay_gamecontroller_packets)
+                              relay_gamecontroller_packets=tuning.relay_gamecontroller_packets,
+                              stop_below_mps=tuning.stop_below_mps, stop_below_radps=tuning.stop_below_radps)
     return TeamPlayer(config, context.settings, field=context.field)
 
 

@@ -66,9 +66,8 @@ class TeamPlayerConfig:
     arrive_rad: float = 0.25
     leave_m: float = 0.30  # a standing robot walks again only beyond this (no dithering)
     leave_rad: float = 0.6
-    #: a stand asked for while walking faster than this first slows the walk down (_stop_gently)
-    stop_below_mps: float = 0.03
-    stop_below_radps: float = 0.15
+    stop_below_mps: float = TeamTuning.stop_below_mps  # behavior.team's
+    stop_below_radps: float = TeamTuning.stop_below_radps
     heading_deadband_rad: float = math.radians(10.0)  # walking to a spot, smaller errors are left alone
     spot_std_xy_m: float = 0.10  # how well the referee's hand puts a robot on its spot
     spot_std_theta_rad: float = 0.15
@@ -361,9 +360,7 @@ class TeamPlayer(Player):
         return 0.0, 0.0, 0.0, self._now_s
 
     def _stop_gently(self, request: MotionRequest) -> MotionRequest:
-        """A stand while the engine still walks faster than `stop_below` becomes a walk slowing
-        down at the walk's own rates: the walk's stop puts the feet together within a step, and
-        from full speed that toppled robots."""
+        """A stand while still walking faster than `stop_below` becomes a walk slowing down."""
         vx, vy, vth, _ = self._walking_at()
         c = self.team_config
         if request.kind != "stand" or (math.hypot(vx, vy) <= c.stop_below_mps and abs(vth) <= c.stop_below_radps):

@@ -51,6 +51,11 @@ class TeamTuning:
     #: forward every GameController packet heard to the teammates: with half the packets lost, a
     #: robot alone misses four in a row (2 s) about once in 16 state changes
     relay_gamecontroller_packets: bool = True
+    #: a stand asked for while walking faster than this first slows the walk down at the walk's
+    #: own rates: the walk's stop puts the feet together within a step, and from full speed that
+    #: toppled robots
+    stop_below_mps: float = 0.03
+    stop_below_radps: float = 0.15
 
 
 @dataclass(frozen=True)
