@@ -128,7 +128,7 @@ def test_the_team_player_and_the_referee_take_their_spots_from_the_field():
     assert all(abs(p.y_m) == pytest.approx(3.0 - 0.15) for p in start_placements(3, big))
 
     class Hand:  # the referee's hand, as the stadium takes it
-        def place_robot(self, r, placement):
+        def place_robot(self, r, placement, stand_up=False):
             self.placed = (r, placement)
 
     hand = Hand()

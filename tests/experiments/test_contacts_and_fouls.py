@@ -116,7 +116,7 @@ class ScriptedSim:
     def place_ball(self, x, y):
         pass
 
-    def place_robot(self, r, placement):
+    def place_robot(self, r, placement, stand_up=False):
         self.placed.append(r)
 
     def deliver(self, r, data):
@@ -151,7 +151,7 @@ def test_at_half_time_the_hand_carries_every_robot_to_its_start_spot_of_the_new_
 
     sim = ScriptedSim()
     sim.placed_at = {}
-    sim.place_robot = lambda r, p: sim.placed_at.__setitem__(r, (p.x_m, p.y_m, p.theta_rad))
+    sim.place_robot = lambda r, p, stand_up=False: sim.placed_at.__setitem__(r, (p.x_m, p.y_m, p.theta_rad))
     cfg = RefereeConfig(initial_s=0.05, ready_s=0.05, set_s=0.05, half_s=0.1, players_per_team=1)
     ref = Referee(cfg)
     while not (ref.state == GameState.INITIAL and not ref.first_half):

@@ -107,7 +107,7 @@ class _Hand:
     def __init__(self):
         self.placed = []
 
-    def place_robot(self, robot, placement):
+    def place_robot(self, robot, placement, stand_up=False):
         self.placed.append((robot, placement))
 
 
@@ -173,3 +173,17 @@ def test_goalkeeper_return_message_moves_the_flag(sim):
     team = decode_game_control_data(ref.packet(sim.time_s)).teams[1]
     assert (team.player(1).goalkeeper, team.player(3).goalkeeper) == (0, 1)
     assert decode_game_control_data(ref.packet(sim.time_s)).teams[0].player(1).goalkeeper == 1
+
+
+def test_the_hand_sets_a_lying_robot_down_on_its_feet(sim):
+    from robotstadium.experiments.match import start_placements
+
+    lying = [replace(p, lying="front") if r == 0 else p for r, p in enumerate(start_placements(1))]
+    sim.reset(0, lying, ball_xy_m=(0.0, 0.0))
+    sim.step([STAND, STAND])
+    assert not sim.truth().robots[0].upright
+    sim.place_robot(0, Placement(0.0, -2.15, math.pi / 2), stand_up=True)
+    for _ in range(150):  # 1.5 s of stand commands
+        sim.step([STAND, STAND])
+    robot = sim.truth().robots[0]
+    assert robot.upright and math.hypot(robot.x_m, robot.y_m + 2.15) < 0.05

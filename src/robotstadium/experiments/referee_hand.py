@@ -3,7 +3,7 @@
 A removed robot goes to its removal spot on the touch line of its own half, at half time every
 robot to its start spot of the new half (team_setup.py). The hand comes a moment after the call:
 by then the robot has heard it in a packet and stopped walking (lifted mid-step, a robot was
-stood on one foot in a walking posture and fell).
+stood on one foot in a walking posture and fell); it is set down on its feet in the stand pose.
 """
 
 from __future__ import annotations
@@ -42,7 +42,7 @@ class RefereeHand:
     def place(sim, r: int, spot: Spot) -> None:
         from robotstadium.stadium.simulation import Placement
 
-        sim.place_robot(r, Placement(*spot))
+        sim.place_robot(r, Placement(*spot), stand_up=True)
 
     def lift(self, sim, r: int, t: float, spot: Spot) -> None:
         """Robot `r` onto `spot`, `pickup_after_s` after `t` (at once without a delay)."""

@@ -368,19 +368,28 @@ class Simulation:
         d.qvel[self._ball_v: self._ball_v + 6] = (vx_mps, vy_mps, 0, 0, 0, 0)
         mujoco.mj_forward(self.model, d)
 
-    def place_robot(self, robot: int, placement: Placement) -> None:
+    def place_robot(self, robot: int, placement: Placement, stand_up: bool = False) -> None:
         """The referee's hand lifts a robot and stands it elsewhere (a removal penalty, as the
-        RobotStadium supervisor did). Never used by a player; joint angles are kept."""
+        RobotStadium supervisor did). Never used by a player; joint angles are kept, or with
+        `stand_up` put in the stand pose, as a hand puts a robot down on its feet (a fallen robot
+        set down in its lying posture fell again)."""
         if not self.config.world.field.inside_carpet(placement.x_m, placement.y_m):
             raise ValueError(f"placement ({placement.x_m:.2f}, {placement.y_m:.2f}) m is outside the carpet")
-        d = self.data
+        m, d = self.model, self.data
+        if stand_up:
+            from robotstadium.nao import STAND_POSE_RAD
+
+            d.qpos[self._qadr[robot, :-1]] = STAND_POSE_RAD
+            d.qpos[self._qadr[robot, -1]] = STAND_POSE_RAD[nao.JOINT_INDEX["LHipYawPitch"]]
+            for name in nao.JOINT_NAMES + ("RHipYawPitch",):
+                d.qvel[m.jnt_dofadr[mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, f"r{robot}_{name}")]] = 0.0
         q = d.qpos[self._qadr[robot, :-1]].copy()
         sole_z = min(t[2, 3] for t in kinematics.sole_transforms(q).values())
         a = self._root_q[robot]
         d.qpos[a: a + 3] = (placement.x_m, placement.y_m, -sole_z + 0.002)
         d.qpos[a + 3: a + 7] = (math.cos(placement.theta_rad / 2), 0, 0, math.sin(placement.theta_rad / 2))
         d.qvel[self._root_v[robot]: self._root_v[robot] + 6] = 0.0
-        mujoco.mj_forward(self.model, d)
+        mujoco.mj_forward(m, d)
 
     def scale_torque_limit(self, robot: int, joint: str, ratio: float) -> None:
         """A weakened motor: `robot`'s `joint` holds at most `ratio` of its stall torque (faults/)."""
