@@ -1,5 +1,8 @@
 """The simulated referee's decisions on scripted ball positions, and its packets."""
 
+import math
+from dataclasses import replace
+
 import numpy as np
 import pytest
 
