@@ -62,14 +62,28 @@ def test_step_after_the_end_raises_reset_needed():
     for unwrapped in (env, env.unwrapped):  # gymnasium's order check and the environment's own
         with pytest.raises(ResetNeeded):
             unwrapped.step(_action())
-    env.reset(seed=0)
-    env.step(_action())
+    assert env.reset(seed=0)[1] == {}
+    *_, between = env.step(_action())
+    assert between == {}  # the statistics come with the episode's end (or on request)
+    assert env.unwrapped.episode_info()["sim_time_s"] == 0.1
     *_, terminated, truncated, info = env.step(_action())
     assert truncated and not terminated and info["outcome"] == "timeout"
+    assert info == env.unwrapped.episode_info() and info["sim_time_s"] == 0.2 and info["falls"] == 0
     with pytest.raises(ResetNeeded):
         env.step(_action())
     env.reset(seed=0)
     env.step(_action())  # after a reset it plays again
+    env.close()
+
+
+def test_info_every_step_gives_the_statistics_on_every_step():
+    env = gym.make("robotstadium/NaoSoccer-v0", time_limit_s=0.2, info_every_step=True)
+    _, info = env.reset(seed=0)
+    assert info["sim_time_s"] == 0.0 and info["outcome"] is None
+    *_, info = env.step(_action())
+    assert info == env.unwrapped.episode_info() and info["sim_time_s"] == 0.1 and info["outcome"] is None
+    *_, truncated, info = env.step(_action())
+    assert truncated and info["outcome"] == "timeout"
     env.close()
 
 
@@ -103,6 +117,7 @@ def test_a_goal_terminates_with_its_reward(ball_vx, reward, outcome):
     ({"reward_shaping": {"speed": 1.0}}, ["reward_shaping", "'speed'", "robot_to_ball"]),
     ({"push_every_s": 0.1}, ["push-every", "0.1"]),
     ({"clip_actions": "yes"}, ["clip_actions", "'yes'"]),
+    ({"info_every_step": 1}, ["info_every_step", "1"]),
     ({"render_mode": "ansi"}, ["render_mode", "'ansi'"]),
 ])
 def test_bad_keyword_arguments_name_themselves(kwargs, words):

@@ -41,6 +41,7 @@ class SoccerEnvConfig:
     attack: str = "yellow"
     reward_shaping: Mapping[str, float] | None = None
     clip_actions: bool = False  # True: actions outside the space are clipped, not refused
+    info_every_step: bool = False  # True: the episode's statistics in every step's info, not only the last's
     camera: str | None = "CameraTop"  # NaoSoccerJoints-v0 only: the camera it looks through (None: none)
 
     def episode(self, seed: int) -> EpisodeConfig:
@@ -96,8 +97,9 @@ def check_config(cfg: SoccerEnvConfig, min_period_s: float = 0.02) -> SoccerEnvC
     for name in ("move_ball_every_s", "push_every_s"):
         if getattr(cfg, name) is not None:
             changes[name] = _number(name, getattr(cfg, name))
-    if not isinstance(cfg.clip_actions, bool):
-        raise ValueError(f"clip_actions must be True or False, got {cfg.clip_actions!r}")
+    for name in ("clip_actions", "info_every_step"):
+        if not isinstance(getattr(cfg, name), bool):
+            raise ValueError(f"{name} must be True or False, got {getattr(cfg, name)!r}")
     if cfg.camera not in (None, "CameraTop", "CameraBottom"):
         raise ValueError(f"camera must be 'CameraTop', 'CameraBottom' or None, got {cfg.camera!r}")
     shaping = dict(cfg.reward_shaping or {})

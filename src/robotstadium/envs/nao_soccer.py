@@ -6,6 +6,14 @@ kicks, moves the head and gets the robot up, the stadium simulates, and the last
 chosen camera's image. Reward +1 for a goal, -1 for an own goal, 0 otherwise (plus the optional
 shaping of config.py); terminated on a goal, truncated at `time_limit_s`. `render_mode="rgb_array"`
 gives the spectator's overview image. Keyword arguments: `config.SoccerEnvConfig`.
+
+`info` is empty on the steps in between and at reset. The step that ends the episode (terminated
+or truncated) brings the episode's statistics, `episode_info()`: sim_time_s, outcome ("goal",
+"own_goal", "timeout"), falls, ball_moves, pushes, throw_ins, time_to_goal_s (None without a
+goal), and physics_error where the physics blew up. A vectorised environment pickles every step's
+info through a pipe and merges it key by key, so statistics on every step would cost each step
+(made with `info_every_step=True` they come on every step and at reset all the same);
+`env.unwrapped.episode_info()` gives them on request at any time.
 """
 
 from __future__ import annotations
@@ -62,7 +70,11 @@ class StadiumEnv(gym.Env):
         self._builder.reset()
         self._start_robot()
         self._needs_reset = False
-        return self._observation(), self.scenario.info(self.sim)
+        return self._observation(), (self.episode_info() if self.config.info_every_step else {})
+
+    def episode_info(self) -> dict:
+        """The episode's statistics so far (what the step that ends the episode returns as info)."""
+        return self.scenario.info(self.sim)
 
     def _first_image(self, camera: str) -> None:
         """The camera's first frame at the start (the stadium delivers the next ones at its rate)."""
@@ -87,7 +99,8 @@ class StadiumEnv(gym.Env):
         if truncated:
             self.scenario.stats.outcome = "timeout"
         self._needs_reset = terminated or truncated
-        return self._observation(), float(reward), terminated, truncated, {**self.scenario.info(self.sim), **info_extra}
+        info = {**self.episode_info(), **info_extra} if self._needs_reset or self.config.info_every_step else {}
+        return self._observation(), float(reward), terminated, truncated, info
 
     def render(self):
         if self.render_mode != "rgb_array":
