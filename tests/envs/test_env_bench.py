@@ -29,14 +29,14 @@ def test_the_cpu_time_of_other_processes_is_read_from_proc():
     import os
     import time
 
-    from robotstadium.envs.bench import _processes_cpu_s
+    from robotstadium.envs.bench_vector import processes_cpu_s
 
     start = time.process_time()
     while time.process_time() - start < 0.3:  # burn 0.3 s of CPU
         pass
-    mine = _processes_cpu_s([os.getpid()])
+    mine = processes_cpu_s([os.getpid()])
     assert mine is not None and mine >= 0.25  # the clock ticks of this process, seen as another's
-    assert _processes_cpu_s([2**22 + 12345]) is None  # no such process
+    assert processes_cpu_s([2**22 + 12345]) is None  # no such process
 
 
 @pytest.mark.parametrize("args, words", [
@@ -50,3 +50,14 @@ def test_bad_options_exit_2_naming_the_value(runner, args, words):
     assert res.exit_code == 2
     for word in words:
         assert word in res.stderr
+
+
+def test_vector_rounds_give_the_vector_the_independent_processes_and_where_the_cpu_goes():
+    from robotstadium.envs.bench_vector import vector_speedup
+
+    figures = vector_speedup(steps=10, seed=0, rounds=2)
+    assert len(figures["vector_speedup_2_rounds"]) == 2 and len(figures["independent_speedup_2_rounds"]) == 2
+    assert figures["vector_speedup_2"] > 0 and figures["independent_speedup_2"] > 0
+    assert figures["vector_steps_per_round"] == 10
+    for key in ("single", "independent", "vector_workers", "vector_main"):
+        assert figures[f"cpu_ms_per_env_step_{key}"] > 0, key

@@ -3,12 +3,9 @@
 - nao_soccer_steps_per_s, nao_soccer_sim_rtf: NaoSoccer-v0 stepped with seeded random walk and
   head actions (no kicks: a kick is 3 s of keyframes, not the walk's cost), camera on, in this
   process; rtf is simulated seconds per wall second, rtf_cpu per CPU second of the process;
-- vector_speedup_2: gymnasium's AsyncVectorEnv with 2 environments (one process each), steps of
-  both per second against one environment's steps per second, in alternating rounds (median);
-  on a shared machine the share of the cores and the wake-up after each pipe message move it
-  either way. vector_speedup_2_cpu: 2 x (CPU s per environment step of one environment) / (CPU s
-  per environment step of the vector's, its two workers and the main process together, from
-  /proc): what two idle cores give at most (None where /proc is missing);
+- vector_speedup_2: gymnasium's AsyncVectorEnv with 2 environments against one environment,
+  and independent_speedup_2, the same two processes stepping by themselves: the machine's
+  ceiling for two at once (bench_vector.py; `steps` environment steps a round, 5 rounds);
 - joints_steps_per_s: NaoSoccerJoints-v0 at 50 Hz, the stand pose with noise, camera on;
   joints_steps_per_s_cpu per CPU second of the process;
 - fsm_policy_goal_rate over fsm_policy_episodes seeded episodes (random start from the seed,
@@ -75,59 +72,6 @@ def soccer_speed(steps: int, seed: int) -> dict:
     # rtf_cpu: simulated seconds per CPU second of this process, what an idle core would give
     return {"nao_soccer_steps_per_s": round(steps / wall, 2), "nao_soccer_sim_rtf": round(sim_s / wall, 2),
             "nao_soccer_sim_rtf_cpu": round(sim_s / cpu, 2)}
-
-
-def _processes_cpu_s(pids: list[int]) -> float | None:
-    """User + system CPU seconds of other processes so far (Linux /proc; None elsewhere)."""
-    total = 0.0
-    for pid in pids:
-        try:
-            with open(f"/proc/{pid}/stat") as f:
-                fields = f.read().rsplit(")", 1)[1].split()  # after the command's name, which may hold spaces
-        except OSError:
-            return None
-        total += (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")  # utime, stime
-    return total
-
-
-def vector_speedup(steps: int, seed: int, rounds: int = 3) -> dict:
-    """Rounds of one environment and of the AsyncVectorEnv, alternately: on a shared machine the
-    load drifts within minutes, and the median of the rounds' ratios is fairer than one long pair."""
-    from gymnasium.vector import AsyncVectorEnv
-
-    single = _speed_env()
-    single.reset(seed=seed)
-    envs = AsyncVectorEnv([_speed_env, _speed_env], context="spawn")
-    per_round = max(10, steps // rounds)
-    actions = walking_actions(seed, per_round * rounds + 1)
-    batch = [{k: np.stack([a[k]] * 2) for k in a} for a in actions]
-    ratios, vector_rates, cpu_ratios = [], [], []
-    try:
-        envs.reset(seed=seed)
-        envs.step(batch[0])
-        single.step(actions[0])
-        workers = [p.pid for p in envs.processes]
-        for k in range(rounds):
-            chunk = slice(1 + k * per_round, 1 + (k + 1) * per_round)
-            wall_single, cpu_single, _ = _run_single(single, actions[chunk], seed)
-            t0, cpu0, workers0 = time.perf_counter(), time.process_time(), _processes_cpu_s(workers)
-            for action in batch[chunk]:
-                envs.step(action)
-            vector_rate = 2 * per_round / (time.perf_counter() - t0)
-            workers1 = _processes_cpu_s(workers)
-            vector_rates.append(vector_rate)
-            ratios.append(vector_rate / (per_round / wall_single))
-            if workers0 is not None and workers1 is not None:
-                cpu_vector = workers1 - workers0 + time.process_time() - cpu0
-                # per environment step: cpu_single / per_round against cpu_vector / (2 per_round)
-                cpu_ratios.append(2 * (2 * cpu_single) / max(cpu_vector, 1e-9))
-    finally:
-        envs.close()
-        single.close()
-    return {"vector_2_steps_per_s": round(statistics.median(vector_rates), 2),
-            "vector_speedup_2": round(statistics.median(ratios), 3),
-            "vector_speedup_2_rounds": [round(r, 3) for r in ratios],
-            "vector_speedup_2_cpu": round(statistics.median(cpu_ratios), 3) if len(cpu_ratios) == rounds else None}
 
 
 def joints_speed(steps: int, seed: int) -> dict:
@@ -197,7 +141,9 @@ def run_env_bench(sections: tuple[str, ...] = SECTIONS, steps: int = 300, episod
         log("NaoSoccer-v0 speed")
         out.update(soccer_speed(steps, seed))
     if "vector" in sections:
-        log("AsyncVectorEnv with 2 environments")
+        from robotstadium.envs.bench_vector import vector_speedup
+
+        log("AsyncVectorEnv with 2 environments, and 2 processes stepping by themselves")
         out.update(vector_speedup(steps, seed))
     if "joints" in sections:
         log("NaoSoccerJoints-v0 speed")

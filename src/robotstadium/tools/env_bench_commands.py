@@ -17,7 +17,7 @@ from robotstadium.seeds import check_seed
 def env_bench(
     json_out: bool = typer.Option(False, "--json", help="print the figures as one JSON object on the last line"),
     sections: str = typer.Option("speed,vector,joints,fsm", "--sections", help="comma-separated: speed, vector, joints, fsm"),
-    steps: int = typer.Option(300, "--steps", help="environment steps per speed measurement (joints: 5x)"),
+    steps: int = typer.Option(300, "--steps", help="environment steps per speed measurement (a round of the vector's: 5 rounds; joints: 5x)"),
     episodes: int = typer.Option(20, "--episodes", help="FsmPolicy episodes for the goal rate"),
     seed: int = typer.Option(0, "--seed", help="first episode seed"),
     jobs: int = typer.Option(2, "--jobs", help="processes playing the FsmPolicy episodes"),
