@@ -59,5 +59,6 @@ def test_vector_rounds_give_the_vector_the_independent_processes_and_where_the_c
     assert len(figures["vector_speedup_2_rounds"]) == 2 and len(figures["independent_speedup_2_rounds"]) == 2
     assert figures["vector_speedup_2"] > 0 and figures["independent_speedup_2"] > 0
     assert figures["vector_steps_per_round"] == 10
+    assert figures["vector_over_independent"] > 0 and figures["vector_overhead_ms_per_step"] > 0
     for key in ("single", "independent", "vector_workers", "vector_main"):
         assert figures[f"cpu_ms_per_env_step_{key}"] > 0, key

@@ -16,6 +16,11 @@ what two idle cores would give. The cpu_ms_per_env_step_* figures say where the 
 independent's above the single's is what two processes running at once cost each other (shared
 caches, the host's cores); the vector workers' above the independent's is the vectoriser's work in
 the workers (the observation into shared memory, the pipe, waking up), the main's its own share.
+vector_over_independent: the median of the rounds' vector / independent, the vectoriser's share.
+
+vector_overhead_ms_per_step: the AsyncVectorEnv's own wall time per vector step, measured with two
+no-op environments of NaoSoccer-v0's spaces (a fresh observation each step, empty info): the
+fixed cost an environment step of T ms pays, speed-up at most 2 T / (T + overhead) on idle cores.
 """
 
 from __future__ import annotations
@@ -41,6 +46,45 @@ class _BenchEnv(gym.Wrapper):
             if terminated or truncated:  # a goal by chance: play on from a new start
                 self.env.reset(seed=seed)
         return time.perf_counter() - t0, time.process_time() - cpu0
+
+
+class _NoOpSoccerEnv(gym.Env):
+    """NaoSoccer-v0's spaces, nothing simulated: what is left of a vector step is the vectoriser's."""
+
+    def __init__(self) -> None:
+        from robotstadium.envs.observations import observation_space
+        from robotstadium.envs.skills import action_space
+
+        self.observation_space, self.action_space = observation_space(), action_space()
+        self._obs = self.observation_space.sample()
+
+    def reset(self, *, seed: int | None = None, options: dict | None = None):
+        return {k: np.copy(v) for k, v in self._obs.items()}, {}
+
+    def step(self, action):
+        return {k: np.copy(v) for k, v in self._obs.items()}, 0.0, False, False, {}
+
+
+def vector_overhead_ms(steps: int, seed: int, rounds: int = 3) -> float:
+    """Median over rounds of the wall ms per vector step of AsyncVectorEnv over two no-op envs."""
+    from gymnasium.vector import AsyncVectorEnv
+
+    from robotstadium.envs.bench import walking_actions
+
+    envs = AsyncVectorEnv([_NoOpSoccerEnv, _NoOpSoccerEnv], context="spawn")
+    batch = [{k: np.stack([a[k]] * 2) for k in a} for a in walking_actions(seed, steps)]
+    walls = []
+    try:
+        envs.reset(seed=seed)
+        envs.step(batch[0])
+        for _ in range(rounds):
+            t0 = time.perf_counter()
+            for action in batch:
+                envs.step(action)
+            walls.append(1e3 * (time.perf_counter() - t0) / steps)
+    finally:
+        envs.close()
+    return round(statistics.median(walls), 4)
 
 
 def bench_env() -> _BenchEnv:
@@ -78,7 +122,8 @@ def vector_speedup(steps: int, seed: int, rounds: int = 5) -> dict:
     actions = walking_actions(seed, steps * rounds + 1)
     batch = [{k: np.stack([a[k]] * 2) for k in a} for a in actions]
     got: dict[str, list[float]] = {k: [] for k in ("vector", "independent", "vector_cpu", "independent_cpu",
-                                                   "rate", "ms_single", "ms_workers", "ms_main", "ms_independent")}
+                                                   "rate", "ms_single", "ms_workers", "ms_main", "ms_independent",
+                                                   "vector_over_independent")}
     try:
         envs.reset(seed=seed)
         envs.step(batch[0])  # the first step pays for compiled kernels and the camera's context
@@ -96,6 +141,7 @@ def vector_speedup(steps: int, seed: int, rounds: int = 5) -> dict:
             wall_independent = max(wall for wall, _ in played)
             cpu_independent = sum(cpu for _, cpu in played)
             got["rate"].append(2 * steps / wall_vector)
+            got["vector_over_independent"].append(wall_independent / wall_vector)
             got["vector"].append(2 * wall_single / wall_vector)
             got["independent"].append(2 * wall_single / wall_independent)
             got["independent_cpu"].append(2 * (2 * cpu_single) / max(cpu_independent, 1e-9))
@@ -117,11 +163,13 @@ def vector_speedup(steps: int, seed: int, rounds: int = 5) -> dict:
             "independent_speedup_2": _median(got["independent"], 3),
             "independent_speedup_2_rounds": [round(r, 3) for r in got["independent"]],
             "independent_speedup_2_cpu": _median(got["independent_cpu"], 3),
+            "vector_over_independent": _median(got["vector_over_independent"], 3),
             "vector_steps_per_round": steps,
+            "vector_overhead_ms_per_step": vector_overhead_ms(1000, seed),
             "cpu_ms_per_env_step_single": _median(got["ms_single"], 3),
             "cpu_ms_per_env_step_independent": _median(got["ms_independent"], 3),
             "cpu_ms_per_env_step_vector_workers": _median(got["ms_workers"], 3) if complete else None,
             "cpu_ms_per_env_step_vector_main": _median(got["ms_main"], 3)}
 
 
-__all__ = ["bench_env", "processes_cpu_s", "vector_speedup"]
+__all__ = ["bench_env", "processes_cpu_s", "vector_overhead_ms", "vector_speedup"]
