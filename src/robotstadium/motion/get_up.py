@@ -58,6 +58,11 @@ class GetUpConfig:
     #: passes the flank and stopped there in about one try in three, and rolling again from the
     #: flank first rolls the robot back onto its back
     push_off_flank: bool = True
+    #: a rise whose crouch ended with the torso head down (up_z below this at `crouch_check_keyframe`)
+    #: has tipped over its head instead of sitting back onto its feet (a crouch on the feet leaves
+    #: up_z near -0.4): the rest of the rise only lays it flat again, so the careful rise starts at once
+    crouch_check_keyframe: str = "r70"
+    crouch_head_down_up_z: float = -0.75
     # Balance while rising on the feet: the keyframes put the centre of mass over the feet for the
     # nominal robot, but a robot that landed a little differently rises a little off; the ankles
     # move the centre of mass back over the feet (a keyframed rise alone tipped back in 1 of 10).
@@ -165,6 +170,9 @@ class GetUp:
             self._begin(frame, self._side if self._side != "falling" else "fallen_back")
         assert self._player is not None
         if not self._player.done(frame.time_s):
+            if self._over_the_head(frame) and self.attempts < self.config.max_attempts:
+                self._begin(frame, "fallen_front")
+                return self._player.step(frame)
             if self._tipped_back(frame, fall_state) and self.attempts < self.config.max_attempts:
                 # The rise from the front has tipped over backwards: the rest of its keyframes
                 # would be played lying on the back, for nothing. Roll over at once.
@@ -193,6 +201,17 @@ class GetUp:
                 self._begin(frame, "fallen_front" if frame.inertial_pitch_rad > 0 else "fallen_back")
                 return self._player.step(frame)
         return self._balanced(frame, self._player.step(frame))
+
+    def _over_the_head(self, frame: SensorFrame) -> bool:
+        """A rise that reached `crouch_check_keyframe` with the torso head down."""
+        player = self._player
+        if self.motion_name != "get_up_front" or player is None:
+            return False
+        names = [k.name for k in player.motion.keyframes]
+        key = self.config.crouch_check_keyframe
+        if key not in names or player.keyframe_index(frame.time_s) != names.index(key):
+            return False
+        return float(up_vector(frame.inertial_roll_rad, frame.inertial_pitch_rad)[2]) < self.config.crouch_head_down_up_z
 
     def _tipped_back(self, frame: SensorFrame, fall_state: FallState) -> bool:
         """A get-up from the front that has the robot lying on its back for `tipped_back_s`."""
