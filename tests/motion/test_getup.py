@@ -149,3 +149,31 @@ def test_a_robot_shoved_sideways_lands_on_a_flank_and_stands_up_again(sim):
     trial = get_up_after_push(sim, 1, math.radians(-63.0), walking=False, limit_s=20.0)
     assert trial.fell and trial.stood_up, trial
     assert trial.requests == 1
+
+
+def test_a_rise_that_goes_over_its_head_is_given_up_for_the_careful_rise_at_once():
+    get_up = GetUp()
+    get_up.start(_lying_frame(0.0, 1.5), "fallen_front")
+    t = _play(get_up, 0.0, 0.5, "fallen_front", 1.5)
+    quick = get_up._player
+    names = [k.name for k in quick.motion.keyframes]
+    check = names.index(get_up.config.crouch_check_keyframe)
+    head_down_roll_rad = 3.0  # the torso upside down: up_z = cos(3.0) ~ -0.99
+    while quick.keyframe_index(t + 0.01) < check:  # head down while folding up is part of the rise
+        t = _play(get_up, t, 0.01, "fallen_front", 0.0, head_down_roll_rad)
+        assert get_up._player is quick
+    _play(get_up, t, 0.02, "fallen_front", 0.0, head_down_roll_rad)
+    assert get_up._player is not quick and get_up._player.motion.name == "get_up_front_careful"
+    assert get_up.attempts == 2
+    assert t < quick.motion.duration_s  # well before the quick rise's keyframes would have ended
+
+
+def test_a_rise_whose_crouch_sits_on_the_feet_goes_on_rising():
+    get_up = GetUp()
+    get_up.start(_lying_frame(0.0, 1.5), "fallen_front")
+    t = _play(get_up, 0.0, 0.5, "fallen_front", 1.5)
+    quick = get_up._player
+    crouch_on_feet_pitch_rad = 1.15  # up = (-0.91, 0, 0.41): leaning far forward over the feet
+    while not quick.done(t):
+        t = _play(get_up, t, 0.05, "fallen_front", crouch_on_feet_pitch_rad)
+        assert get_up._player is quick and get_up.attempts == 1
