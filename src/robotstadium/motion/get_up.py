@@ -10,7 +10,8 @@ from the joint angles and the inertial unit. The paper's way -- roll a face-down
 back, then `get_up_back.json` -- stays available in `GetUpConfig`. After each motion the fall detector decides what comes next: upright means
 done; still lying means another attempt from whichever side now faces up, at most
 `max_attempts` motions in all, after which the get-up reports failure (the behavior may ask
-again).
+again). A rise is given up before its end when it has clearly failed: tipped onto the back, or
+gone over its head (torso upside down where it should crouch on the feet).
 
     get_up = GetUp()
     get_up.start(frame, "fallen_front")       # from the fall detector's state
