@@ -27,14 +27,14 @@ GRAVITY_MPS2 = 9.81
 
 @dataclass(frozen=True)
 class StepAdjustConfig:
-    # Off by default, because play says so. On the bench (motion-bench push_survival, 2.0 N*s on a
-    # robot walking straight at full speed, 40 seeded directions) it helps: 28/40 stood when pushed
-    # at a random moment of the gait with the landings moved and the hips' shift below, 19/40
-    # off; 24/40 against 23/40 at the bench's fixed moment. In play it costs: 40 seeded episodes
-    # with the paper's disturbance (a shove every 30 s while standing, turning, stepping round the
-    # ball) fell 2.08 times an episode with it (median 49.0 s to goal) against 1.33 (36.2 s) off;
-    # undisturbed 0.10 falls (29.5 s, one E6 visit 2.93 s) against 0.45 (25.9 s, 2.41 s).
-    enabled: bool = False
+    # On, with the kinematic estimate, narrow sideways band and long steps only: motion-bench
+    # push_survival (2.0 N*s on a robot walking straight at full speed, 40 seeded directions)
+    # 32/40 stood at the bench's fixed moment and 27/40 at a random moment, against 23/40 and
+    # 19/40 with it off; standing 2.5 N*s 34/40 either way. The inertial estimate with the same
+    # bands stood 34/40 and 29/40 but moved 124 landings in 20 undisturbed 20 s walks of random
+    # (vx, vy, omega) where the kinematic one moved 3; with 10 cm and 5 cm bands it had to stay off
+    # in play (2.08 falls an episode against 1.33 with the paper's disturbance).
+    enabled: bool = True
     # Landing shift per metre of capture-point error. Walking at 0.32 m/s, 2.0 N*s shoves from 40
     # seeded directions: 25 of 40 stood without any shift, 30 at gain 1, 31 at 1.5, 30 at 2. Two
     # other reactions measured worse and are not here: landing at once when the body falls over
@@ -45,8 +45,8 @@ class StepAdjustConfig:
     # 3 cm sideways and 8 cm forward, 20 undisturbed seeded episodes fell 12 times with
     # the landings moved and 25 times with the hips' shift as well, against 1 without either
     # (the shift drove the gait's own sway until the robot toppled); with 5 and 10 cm, 2 times.
-    dead_band_forward_m: float = 0.10
-    dead_band_side_m: float = 0.05
+    dead_band_forward_m: float = 0.08
+    dead_band_side_m: float = 0.03
     max_forward_m: float = 0.08  # beyond the planned landing, in the walk frame
     max_backward_m: float = 0.06
     max_outward_m: float = 0.08  # away from the support foot
@@ -54,10 +54,18 @@ class StepAdjustConfig:
     # at 0.5 rad/s with 3.5 cm/s sideways): the dead bands widen by this times the step's share
     # of its turn and side limits, or the adjustment chases the gait's own sway.
     turning_band_gain: float = 2.0
+    # Short steps (fine positioning at the ball, starting, stopping) rock the body in ways the
+    # estimate takes for a shove: walking, only steps at least this long have their landing moved.
+    min_step_forward_m: float = 0.07
     min_width_m: float = 0.085  # the swing foot never comes nearer the support foot than this
     latest_phase: float = 0.95  # a later change would jerk the foot: the next step takes it
     bias_filter_s: float = 1.0  # the running mean taken off the acceleration surplus
     velocity_leak_s: float = 0.5  # the velocity error forgets at this time constant
+    #: where the error comes from: "inertial" (the accelerometer's force, integrated) or
+    #: "kinematic" (the joints and the tilt place the CoM over the feet: capture_kinematic)
+    estimator: str = "kinematic"
+    velocity_filter_s: float = 0.03  # the kinematic estimate's low-pass on the CoM's rate
+    load_filter_s: float = 0.03  # and on the feet's shares of the load
 
     replan_change_m: float = 0.004  # a landing moved less than this keeps the current plan
     # The hips' answer, while the feet are planted: the planned centre of mass moves against the

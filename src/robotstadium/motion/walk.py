@@ -21,6 +21,7 @@ import numpy as np
 from robotstadium import kinematics, nao
 from robotstadium.geometry import wrap_rad
 from robotstadium.motion import footsteps as fs
+from robotstadium.motion.capture_kinematic import KinematicCaptureEstimator
 from robotstadium.motion.footsteps import Pose2D, StepLimits, StepSize
 from robotstadium.motion.leg_fk import LegKinematics
 from robotstadium.motion.leg_ik import solve_legs
@@ -115,6 +116,10 @@ def _ground_pose(matrix: np.ndarray) -> Pose2D:
     return Pose2D(float(matrix[0, 3]), float(matrix[1, 3]), math.atan2(matrix[1, 0], matrix[0, 0]))
 
 
+_NO_SHIFT = np.zeros(2)
+_NO_SHIFT.flags.writeable = False
+
+
 class WalkGenerator:
     """start() from the measured pose, then set_velocity / set_target / stop, and step() each tick."""
 
@@ -148,7 +153,9 @@ class WalkGenerator:
         pc = replace(cfg.preview, dt_s=cfg.dt_s, com_height_m=com_height - height_drop)
         self.preview = PreviewController(pc, com_xy)
         self.capture = CapturePointEstimator(cfg.step_adjust, pc.com_height_m, cfg.dt_s)
+        self.kinematic_capture = KinematicCaptureEstimator(cfg.step_adjust, pc.com_height_m, cfg.dt_s)
         self.capture_error = CaptureError()
+        self._com_shift = _NO_SHIFT
         self.landings_adjusted = 0
         self.base_pose = np.array(base_pose_rad, dtype=float)  # arms and head come from it
         self.q = np.array(measured_q, dtype=float)
@@ -283,10 +290,17 @@ class WalkGenerator:
     def _adjust_landing(self, frame: SensorFrame, pitch_reference_rad: float, yaw_rad: float) -> None:
         """During a swing, move its landing by the capture-point error and re-plan the steps after it."""
         cfg = self.config.step_adjust
-        c, s = math.cos(yaw_rad), math.sin(yaw_rad)
-        plan = self.preview.state[2]  # the plan's CoM acceleration, walk frame -> heading frame
-        error = self.capture.update(frame, pitch_reference_rad,
-                                    np.array([c * plan[0] + s * plan[1], -s * plan[0] + c * plan[1]]))
+        # A recovery from standing starts its walker in the middle of the shove, and the kinematic
+        # estimate's bias filter would take the shove's own velocity for a bias: it keeps the inertial one.
+        if cfg.estimator == "kinematic" and not self._recovering:
+            left, right, _, _, _ = self.timeline.feet_at(self.t_s, self.left, self.right)
+            error = self.kinematic_capture.update(frame, {"left": left, "right": right}, yaw_rad,
+                                                  self.preview.state[0] + self._com_shift, self.preview.state[1])
+        else:
+            c, s = math.cos(yaw_rad), math.sin(yaw_rad)
+            plan = self.preview.state[2]  # the plan's CoM acceleration, walk frame -> heading frame
+            error = self.capture.update(frame, pitch_reference_rad,
+                                        np.array([c * plan[0] + s * plan[1], -s * plan[0] + c * plan[1]]))
         self.capture_error = error
         tl = self.timeline
         if not cfg.enabled or not tl.steps:
@@ -297,6 +311,8 @@ class WalkGenerator:
         if (self.t_s - current.swing_start_s) / current.single_support_s > cfg.latest_phase:
             return
         st = current.step
+        if not self._answers_shoves(st):
+            return
         nominal = fs.landing(st.support, st.swing_side, st.size, self.config.limits)
         lim = self.config.limits
         sway = min(1.0, math.hypot(st.size.sy_m / lim.side_m, st.size.stheta_rad / lim.turn_rad))
@@ -311,6 +327,10 @@ class WalkGenerator:
             terminal = True
         self.timeline = self._timeline(tl.start_s, [moved, *rest], feet, terminal, tl.initial_zmp_m)
         self.landings_adjusted += 1
+
+    def _answers_shoves(self, step) -> bool:
+        """Whether the capture error moves this step's landing and the hips (step_adjust.min_step_forward_m)."""
+        return self._recovering or abs(step.size.sx_m) >= self.config.step_adjust.min_step_forward_m
 
     def _goal_reached(self, swing: str, support: Pose2D, walk_target: Pose2D | None) -> bool:
         if self.stop_requested or self.mode == "velocity":
@@ -364,8 +384,11 @@ class WalkGenerator:
         tl = self.timeline
         n = cfg.preview.preview_ticks + 1
         com_xy = self.preview.step(self._reference(tl, n))
-        if cfg.step_adjust.enabled:
-            com_xy = com_xy + com_shift(self.capture_error, heading_rad, cfg.step_adjust)
+        if cfg.step_adjust.enabled and (self._recovering or (tl.steps and self._answers_shoves(tl.steps[0].step))):
+            self._com_shift = com_shift(self.capture_error, heading_rad, cfg.step_adjust)
+            com_xy = com_xy + self._com_shift
+        else:
+            self._com_shift = _NO_SHIFT
         left, right, lift_l, lift_r, swinging = tl.feet_at(self.t_s, self.left, self.right)
         height = self.start_height_m + (cfg.torso_height_m - self.start_height_m) * ramp
         yaw = left.theta_rad + 0.5 * wrap_rad(right.theta_rad - left.theta_rad)
