@@ -21,7 +21,7 @@ STANDING = dict(seed=300, impulse_ns=2.5, angle_rad=math.radians(142.3), walking
 
 
 def test_a_walking_robot_shoved_to_the_right_moves_its_landings_and_walks_on():
-    walk = replace(WalkConfig(), step_adjust=StepAdjustConfig(enabled=True))  # the default
+    walk = replace(WalkConfig(), step_adjust=StepAdjustConfig(enabled=True))  # the kinematic estimate, as configured
     engine = MotionEngine(EngineConfig(walk=walk))
     assert push_trial(Simulation(StadiumConfig()), engine=engine, **WALKING)
     assert engine.walker.landings_adjusted > 0

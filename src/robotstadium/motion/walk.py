@@ -290,6 +290,8 @@ class WalkGenerator:
     def _adjust_landing(self, frame: SensorFrame, pitch_reference_rad: float, yaw_rad: float) -> None:
         """During a swing, move its landing by the capture-point error and re-plan the steps after it."""
         cfg = self.config.step_adjust
+        if not cfg.enabled:
+            return  # nothing else reads the error
         # A recovery from standing starts its walker in the middle of the shove, and the kinematic
         # estimate's bias filter would take the shove's own velocity for a bias: it keeps the inertial one.
         if cfg.estimator == "kinematic" and not self._recovering:
@@ -303,7 +305,7 @@ class WalkGenerator:
                                         np.array([c * plan[0] + s * plan[1], -s * plan[0] + c * plan[1]]))
         self.capture_error = error
         tl = self.timeline
-        if not cfg.enabled or not tl.steps:
+        if not tl.steps:
             return
         current = tl.steps[0]
         if not current.swing_start_s <= self.t_s <= current.end_s:
