@@ -4,6 +4,7 @@
     robotstadium/NaoSoccerJoints-v0  the same scenario with 21 joint targets at 50 Hz
     match_parallel_env(...)          the refereed match as a PettingZoo ParallelEnv
     FsmPolicy                        the paper's automaton playing NaoSoccer-v0 from its observations
+    async_vector_env(n, ...)         n environments in gymnasium's AsyncVectorEnv, a core per worker
 
 Needs the `[rl]` extra (gymnasium, pettingzoo). Importing this package registers the ids.
 """
@@ -25,6 +26,10 @@ def __getattr__(name: str):
         from robotstadium.envs import match_env
 
         return getattr(match_env, name)
+    if name == "async_vector_env":
+        from robotstadium.envs.vector import async_vector_env
+
+        return async_vector_env
     if name in ("NaoSoccerEnv", "NaoSoccerJointsEnv"):
         from robotstadium.envs import nao_soccer, nao_soccer_joints
 
@@ -32,5 +37,5 @@ def __getattr__(name: str):
     raise AttributeError(f"module 'robotstadium.envs' has no attribute {name!r}")
 
 
-__all__ = ["ENV_IDS", "FsmPolicy", "MatchParallelEnv", "NaoSoccerEnv", "NaoSoccerJointsEnv", "match_parallel_env",
+__all__ = ["ENV_IDS", "FsmPolicy", "async_vector_env", "MatchParallelEnv", "NaoSoccerEnv", "NaoSoccerJointsEnv", "match_parallel_env",
            "register_envs"]
