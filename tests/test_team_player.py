@@ -234,6 +234,17 @@ def test_walking_to_a_spot_turns_first_then_walks_straight_then_turns_on_the_spo
     assert player._go_to(RobotPose(0.0, 0.0, 0.0), (2.0, 0.0), 0.0).kind == "stand"  # lost: look around
 
 
+def test_a_walk_to_a_spot_turns_early_round_a_robot_on_the_line_and_walks_straight_once_past():
+    from robotstadium.localization.robot_map import RobotObstacle
+    player = _player()
+    player.obstacles = (RobotObstacle(1.0, 0.0, False, "seen", 0.0),)
+    facing = RobotPose(0.0, 0.0, 0.0, 0.1, 0.1, True)
+    round_it = _walked(player, facing, (2.0, 0.0), 0.0)
+    assert round_it.vtheta_radps < 0.0  # turns right, 1 m before the robot (keep right)
+    past = _walked(player, RobotPose(1.3, -0.5, 0.0, 0.1, 0.1, True), (2.0, 0.0), 0.0)
+    assert player._detour is None and past.vtheta_radps >= 0.0  # beside it: straight for the spot
+
+
 def test_the_layers_walks_ramp_up_from_a_standstill_and_wait_for_a_kick_to_settle():
     player, w = _player(), TeamPlayerConfig(11, 2, 0).walk
     pose = RobotPose(0.0, 0.0, math.pi, 0.1, 0.1, True)  # the spot behind: a turn at the full rate is wanted

@@ -17,7 +17,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field, replace
 
-from robotstadium.behavior.avoid import AvoidConfig, avoid
+from robotstadium.behavior.avoid import AvoidConfig, Detour, avoid, detour
 from robotstadium.behavior.head_glance import GlanceConfig, HeadGlance
 from robotstadium.behavior.inputs import BehaviorInputs
 from robotstadium.behavior.roles import ROLES
@@ -130,6 +130,7 @@ class TeamPlayer(Player):
         self.robot_map = RobotMap("cyan" if c.team_index == 0 else "magenta")
         self.obstacles: tuple = ()
         self._walk_target: tuple[float, float] | None = None
+        self._detour: Detour | None = None  # the robot we walk round on the way to a spot
         self._now_s = 0.0
         self._last_sent_s = 0.0
         self._settle_until_s = -math.inf  # no walk of the layer's own before a kick or a get-up has settled
@@ -326,6 +327,15 @@ class TeamPlayer(Player):
             return self._stand(head=HeadRequest("sweep", pitch_rad=0.35))
         self._standing_at = None
         w = c.walk
+        self._detour = detour((pose.x_m, pose.y_m), target_xy, [(o.x_m, o.y_m) for o in self.obstacles], self._detour,
+                              c.avoid, self.field.half_width_m)
+        if self._detour is not None:  # aim beside the robot in the way, facing the aim
+            ax, ay = self._detour.aim_xy[0] - pose.x_m, self._detour.aim_xy[1] - pose.y_m
+            aim = (cos * ax + sin * ay, -sin * ax + cos * ay)
+            vx, vy, vth = walk_velocities(aim, None, w)
+            if abs(math.atan2(aim[1], aim[0])) < c.heading_deadband_rad:
+                vth = 0.0
+            return self._ramped_walk(vx, vy, vth)
         if math.hypot(*rel) > w.face_target_beyond_m:
             vx, vy, vth = walk_velocities(rel, None, w)  # turn to face the spot, then walk straight
             if abs(math.atan2(rel[1], rel[0])) < c.heading_deadband_rad:

@@ -70,3 +70,19 @@ def test_near_the_ball_the_striker_contests_an_opponent_but_walks_round_a_teamma
         out = player._around_robots(inputs, walk)
         assert (out != walk) is bent, teammate
     assert out.vx_mps < walk.vx_mps and out.vy_mps < 0.0  # slowed, and stepped away from the teammate
+
+
+def test_a_walk_to_a_spot_aims_beside_a_robot_on_the_way_and_keeps_its_side():
+    from robotstadium.behavior.avoid import detour
+    assert detour((0.0, 0.0), (2.0, 0.0), [(1.0, 0.8), (-0.5, 0.0), (2.5, 0.0)]) is None  # beside, behind, beyond
+    assert detour((0.0, 0.0), (2.0, 0.0), [(2.05, 0.0)]) is None  # on the spot itself: its owner moves it
+    on_line = detour((0.0, 0.0), (2.0, 0.0), [(1.0, 0.02), (1.5, 0.0)])
+    assert on_line.around_xy == (1.0, 0.02) and on_line.aim_xy[1] < -0.4  # the nearer one, passed on the right
+    right_of_line = detour((0.0, 0.0), (2.0, 0.0), [(1.0, -0.2)])
+    assert right_of_line.aim_xy[1] > 0.2  # passed on the side away from the line
+    # the line swings as we walk: the side stays for the same robot
+    later = detour((0.5, -0.3), (2.0, 0.0), [(1.0, 0.05)], previous=on_line)
+    assert later is not None and later.side == on_line.side
+    # no room on that side (the touch line): the other
+    near_line = detour((0.0, -1.6), (2.0, -1.6), [(1.0, -1.6)], half_width_m=2.0)
+    assert near_line.aim_xy[1] > -1.6

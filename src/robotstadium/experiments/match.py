@@ -156,6 +156,7 @@ def run_match(cfg: MatchConfig, on_tick: Callable[[float, list[int]], None] | No
         interrupted, falls = task.interrupted, task.falls
         summary = _summary(referee, sim, wall0, n, completed, task.counters)
         summary["falls_by_state"] = dict(falls.by_state)
+        summary["falls_by_cause"] = dict(falls.by_cause)
         summary["falls"] = falls.falls
         robot_minutes = n * sim.time_s / 60.0
         summary["falls_per_robot_minute"] = round(len(falls.falls) / robot_minutes, 3) if robot_minutes > 0 else None

@@ -55,6 +55,7 @@ class FallCounter:
         self.up_since = [0.0] * robots
         self.up_for_s = up_for_s
         self.by_state: dict[str, int] = {}
+        self.by_cause: dict[str, int] = {}  # opponent_contact, teammate_contact, no_contact
         self.falls: list[dict] = []
         self.every_ticks = every_ticks
         self._tick = 0
@@ -72,9 +73,24 @@ class FallCounter:
                 self.by_state[state] = self.by_state.get(state, 0) + 1
                 nearest = min((math.hypot(o.x_m - robot.x_m, o.y_m - robot.y_m) for k, o in enumerate(robots) if k != r),
                               default=math.inf)
+                touched = _touched(referee, r, sim.time_s)
+                cause = "no_contact" if not touched else ("opponent_contact" if any(not m for _, m, _ in touched) else "teammate_contact")
+                self.by_cause[cause] = self.by_cause.get(cause, 0) + 1
                 self.falls.append({"t": round(sim.time_s, 2), "robot": r, "state": state, "penalised": r in referee.penalties,
-                                   "x_m": round(robot.x_m, 2), "y_m": round(robot.y_m, 2), "nearest_robot_m": round(nearest, 2)})
+                                   "x_m": round(robot.x_m, 2), "y_m": round(robot.y_m, 2), "nearest_robot_m": round(nearest, 2),
+                                   "cause": cause, "touched": [{"robot": o, "teammate": m, "s_ago": a} for o, m, a in touched]})
             self.upright[r] = robot.upright
+
+
+def _touched(referee, robot: int, time_s: float, within_s: float = 2.0) -> list[tuple[int, bool, float]]:
+    """(other robot, teammate?, seconds since the contact ended) for every robot that touched
+    `robot` within `within_s` before its fall, from the referee's physics contacts."""
+    out = []
+    for (a, b), contact in getattr(referee.pushing, "_contacts", {}).items():
+        if robot in (a, b) and time_s - contact.last_s <= within_s:
+            other = b if robot == a else a
+            out.append((other, referee.team_of(other) == referee.team_of(robot), round(time_s - contact.last_s, 2)))
+    return out
 
 
 class _StateProbe:
