@@ -55,6 +55,10 @@ def test_own_goal_when_the_defender_touched_last_even_far_from_the_ball(sim):
     goal = ref.goals[-1]
     assert goal["team"] == 0 and goal["touched_last_by_robot"] == 1 and goal["own_goal"] is True
     assert goal["last_touch_from"] == "contacts"
+    # where the touch was (in front of robot 1) and where the conceding team stood
+    assert abs(goal["last_touch_xy_m"][0] - 1.8) < 0.2 and abs(goal["last_touch_xy_m"][1]) < 0.2
+    (defender,) = goal["defenders"]
+    assert defender["robot"] == 1 and abs(defender["x_m"] - 2.0) < 0.1 and defender["upright"]
 
 
 def _robot(x, y, vx=0.0, upright=True):

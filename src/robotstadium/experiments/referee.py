@@ -84,6 +84,7 @@ class Referee:
         self.hand = RefereeHand(config.players_per_team, config.field, config.pickup_after_s, self.team_of, self.attacks)
         self._last_touch_robot: int | None = None
         self._last_touch_s: float | None = None
+        self._last_touch_xy: tuple[float, float] | None = None  # where the ball was then
         self._ball_placed_s = -1.0  # touches before the referee's hand last placed the ball are void
         self.pushing = PushingJudge(self.team_of, config.pushing)
         self._next_packet_s = 0.0
@@ -175,6 +176,8 @@ class Referee:
         """The last touch and the pushing foul, both from the physics contacts."""
         touch = truth.ball_last_touch
         if touch is not None and touch.time_s > self._ball_placed_s and touch.robot not in self.penalties:
+            if touch.time_s != self._last_touch_s:
+                self._last_touch_xy = (round(truth.ball.x_m, 2), round(truth.ball.y_m, 2))
             self._last_touch_robot, self._last_touch_s = touch.robot, touch.time_s
         for foul in self.pushing.update(truth, ignore=set(self.penalties)):
             self._event(t, "pushing", pusher=foul.pusher, victim=foul.victim, team=self.team_of(foul.pusher),
@@ -197,7 +200,9 @@ class Referee:
                                "touched_last_by_team": self._last_touch_team,
                                "last_touch_s": None if self._last_touch_s is None else round(self._last_touch_s, 3),
                                "last_touch_from": "contacts",
-                               "own_goal": self._last_touch_team not in (None, team)})
+                               "own_goal": self._last_touch_team not in (None, team),
+                               "last_touch_xy_m": self._last_touch_xy if self._last_touch_robot is not None else None,
+                               "defenders": self._defenders(1 - team, truth)})
             self._event(t, "goal", team=team, score=list(self.score))
             self._command(f"SCORE:{self.setup.team_numbers[team]}")
             self.set_piece = None
@@ -216,6 +221,13 @@ class Referee:
         self._command(self.set_piece.command(self.setup.team_numbers[for_team]))
         self._event(t, event.kind, for_team=for_team, x_m=round(event.x_m, 2), y_m=round(event.y_m, 2),
                     placed=[round(v, 2) for v in event.replace_xy_m])
+
+    def _defenders(self, team: int, truth) -> list[dict]:
+        """Where the conceding team's robots stood when the goal fell (how goals are conceded)."""
+        n = self.config.players_per_team
+        return [{"robot": r, "x_m": round(truth.robots[r].x_m, 2), "y_m": round(truth.robots[r].y_m, 2),
+                 "upright": bool(truth.robots[r].upright), "penalised": r in self.penalties}
+                for r in range(team * n, (team + 1) * n)]
 
     def _step_set_piece(self, t: float) -> None:
         """Sub-modes 0 -> 1 -> 2 -> NORMAL with the GameController's timings (SPEC 7a)."""
