@@ -73,8 +73,11 @@ class TeamPlayerConfig:
     spot_std_theta_rad: float = 0.15
     set_piece: SetPieceConfig = field(default_factory=SetPieceConfig)
     avoid: AvoidConfig = field(default_factory=AvoidConfig)
-    #: within this of the ball the striker contests it: other robots near it are not avoided
+    #: within this of the ball the striker contests it: an opponent near it is only not walked
+    #: into (`contest_avoid`: a standstill just short of touching, no step aside)
     contest_ball_within_m: float = 0.5
+    contest_avoid: AvoidConfig = field(default_factory=lambda: AvoidConfig(
+        look_ahead_m=0.45, stop_m=0.22, corridor_half_width_m=0.2, side_step_mps=0.0))
     #: the supporter's spot moves this far sideways off a robot standing on it
     support_clearance_m: float = 0.5
     glance: GlanceConfig = field(default_factory=GlanceConfig)
@@ -186,19 +189,25 @@ class TeamPlayer(Player):
         self.obstacles = self.robot_map.obstacles(t, told)
 
     def _around_robots(self, inputs: BehaviorInputs, request: MotionRequest) -> MotionRequest:
-        """Every walk bent round the robots we know of; near the ball only round teammates (an
-        opponent there is contested, a teammate walked into is a fall for nothing)."""
+        """Every walk bent round the robots we know of; near the ball an opponent is contested
+        (the walk only stops short of touching it: walked into, it falls and the foul is ours),
+        a teammate walked round (walked into, a fall for nothing)."""
         if request.kind != "walk":
             return request
+        c = self.team_config
         target = self._walk_target
         ball = inputs.ball
-        obstacles = self.obstacles
+        obstacles, contested = self.obstacles, ()
         if target is None and ball.valid:  # the automaton walks to the ball
-            if math.hypot(ball.x_m - inputs.pose.x_m, ball.y_m - inputs.pose.y_m) < self.team_config.contest_ball_within_m:
-                obstacles = tuple(o for o in obstacles if o.teammate)
+            if math.hypot(ball.x_m - inputs.pose.x_m, ball.y_m - inputs.pose.y_m) < c.contest_ball_within_m:
+                obstacles = tuple(o for o in self.obstacles if o.teammate)
+                contested = tuple(o for o in self.obstacles if not o.teammate)
             target = (ball.x_m, ball.y_m)
         velocity = (request.vx_mps, request.vy_mps, request.vtheta_radps)
-        bent, blocked = avoid(velocity, inputs.pose, [(o.x_m, o.y_m) for o in obstacles], target, self.team_config.avoid)
+        bent, blocked = avoid(velocity, inputs.pose, [(o.x_m, o.y_m) for o in obstacles], target, c.avoid)
+        if contested:
+            bent, stopped = avoid(bent, inputs.pose, [(o.x_m, o.y_m) for o in contested], None, c.contest_avoid)
+            blocked = blocked or stopped
         return replace(request, vx_mps=bent[0], vy_mps=bent[1], vtheta_radps=bent[2]) if blocked else request
 
     def _decide(self, frame: SensorFrame, inputs: BehaviorInputs) -> MotionRequest:

@@ -65,11 +65,14 @@ def test_near_the_ball_the_striker_contests_an_opponent_but_walks_round_a_teamma
     ball = BallEstimate(0.4, 0.0, 0.0, 0.0, 0.05, 0.0, True)  # within contest_ball_within_m, straight ahead
     inputs = BehaviorInputs(0.0, None, POSE, ball, MotionStatus("walk", False))
     walk = MotionRequest("walk", vx_mps=0.15, request_id=1)
-    for teammate, bent in ((False, False), (True, True)):
-        player.obstacles = (RobotObstacle(0.3, 0.05, teammate, "seen", 0.0),)
-        out = player._around_robots(inputs, walk)
-        assert (out != walk) is bent, teammate
-    assert out.vx_mps < walk.vx_mps and out.vy_mps < 0.0  # slowed, and stepped away from the teammate
+    player.obstacles = (RobotObstacle(0.5, 0.05, False, "seen", 0.0),)
+    assert player._around_robots(inputs, walk) == walk  # an opponent by the ball: contested
+    player.obstacles = (RobotObstacle(0.21, 0.05, False, "seen", 0.0),)
+    out = player._around_robots(inputs, walk)
+    assert out.vx_mps == 0.0 and out.vy_mps == 0.0  # ... but not walked into
+    player.obstacles = (RobotObstacle(0.3, 0.05, True, "seen", 0.0),)
+    out = player._around_robots(inputs, walk)
+    assert out.vx_mps < walk.vx_mps and out.vy_mps < 0.0  # a teammate: slowed, and stepped away from
 
 
 def test_a_walk_to_a_spot_aims_beside_a_robot_on_the_way_and_keeps_its_side():
