@@ -20,7 +20,8 @@ from robotstadium.gamecontroller.sender import MatchSetup, PacketBuilder
 from robotstadium.motion.poses import STAND_POSE_RAD
 from robotstadium.representations import BallEstimate, MotionRequest, MotionStatus, RobotPose, SensorFrame
 from robotstadium.team_player import TeamPlayer, TeamPlayerConfig
-from robotstadium.team_roles import RoleClaim, choose_striker
+from robotstadium.gamecontroller.team_message import RoleIntent, decode_team_message
+from robotstadium.team_roles import NO_BALL_TIME_S, RoleClaim, choose_striker
 
 SETUP = MatchSetup(team_numbers=(11, 12))
 UPRIGHT = MotionStatus(motion="stand", done=True)
@@ -136,6 +137,11 @@ def test_penalised_player_stands_on_the_removal_spot_in_its_belief():
     pose = player.self_locator.pose
     assert math.hypot(pose.x_m - spot[0], pose.y_m - spot[1]) < 0.3
     assert abs(math.remainder(pose.theta_rad - spot[2], 2 * math.pi)) < 0.4
+    # ... and claims no ball while removed: its teammate strikes
+    player.role = "striker"
+    player.ball = BallEstimate(spot[0], spot[1] + 0.5, 0.0, 0.0, 0.05, 0.4, True)  # beside its touch-line spot
+    (message,) = [decode_team_message(d) for d in player.outgoing(_frame(1.0)) if d[:4] == b"RStm"]
+    assert message.role == RoleIntent.NONE and message.time_to_ball_s == NO_BALL_TIME_S
 
 
 def _pair_tick(a: TeamPlayer, b: TeamPlayer, t: float, packet: bytes, inbox: dict, state: dict) -> None:

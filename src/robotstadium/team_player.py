@@ -37,7 +37,7 @@ from robotstadium.player import Player, PlayerConfig
 from robotstadium.player_settings import DEFAULT_PLAYER_SETTINGS, PlayerSettings
 from robotstadium.representations import HeadRequest, MotionRequest, RobotPose, SensorFrame
 from robotstadium.team_roles import (
-    CAUTIOUS_WALK, RoleClaim, RoleConfig, TeamTuning, choose_striker, claims_from_messages, support_target, team_ball, time_to_ball_s,
+    CAUTIOUS_WALK, NO_BALL_TIME_S, RoleClaim, RoleConfig, TeamTuning, choose_striker, claims_from_messages, support_target, team_ball, time_to_ball_s,
 )
 from robotstadium import team_setup
 from robotstadium.geometry import wrap_rad
@@ -445,12 +445,17 @@ class TeamPlayer(Player):
         pose, ball = self.pose, self.ball
         intent = {"goalkeeper": RoleIntent.GOALKEEPER, "striker": RoleIntent.STRIKER,
                   "supporter": RoleIntent.SUPPORTER}.get(self.role, RoleIntent.NONE)
+        # removed from the field: no claim on the ball (a striker standing on the touch line
+        # kept its role and its bonus, and its teammate stayed supporter while nobody played)
+        removed = self.decision is not None and self.decision.action == "stand_still"
+        if removed and intent != RoleIntent.GOALKEEPER:
+            intent = RoleIntent.NONE
         return TeamMessage(
             team=self.team_config.team_number, player=self.team_config.player_number,
             pose_x_m=_clip(pose.x_m), pose_y_m=_clip(pose.y_m), pose_theta_rad=wrap_rad(_clip(pose.theta_rad)),
             pose_valid=pose.valid, ball_x_m=_clip(ball.x_m), ball_y_m=_clip(ball.y_m), ball_valid=ball.valid,
             ball_age_s=min(60.0, max(0.0, t - ball.last_seen_s)) if ball.valid else 60.0,
-            role=intent, time_to_ball_s=self._time_to_ball(t),
+            role=intent, time_to_ball_s=NO_BALL_TIME_S if removed else self._time_to_ball(t),
             fallen=self.status.fallen != "upright", sequence=self._sequence,
         )
 
