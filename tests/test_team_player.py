@@ -20,7 +20,7 @@ from robotstadium.gamecontroller.sender import MatchSetup, PacketBuilder
 from robotstadium.motion.poses import STAND_POSE_RAD
 from robotstadium.representations import BallEstimate, MotionRequest, MotionStatus, RobotPose, SensorFrame
 from robotstadium.team_player import TeamPlayer, TeamPlayerConfig
-from robotstadium.gamecontroller.team_message import RoleIntent, decode_team_message
+from robotstadium.gamecontroller.team_message import RoleIntent, TeamMessage, decode_team_message, encode_team_message
 from robotstadium.team_roles import NO_BALL_TIME_S, RoleClaim, choose_striker
 
 SETUP = MatchSetup(team_numbers=(11, 12))
@@ -302,3 +302,28 @@ def test_in_the_half_time_break_the_player_knows_it_is_carried_to_its_start_spot
     pose = player.self_locator.pose
     assert request.kind == "stand" and (pose.x_m, pose.y_m) == pytest.approx(team_setup.start_spot(3, 2, False)[:2], abs=0.05)
     assert pose.x_m > 0  # team 0 defends the +x half after the swap
+
+
+def _keeper_message(fallen: bool = False) -> bytes:
+    return encode_team_message(TeamMessage(
+        team=11, player=1, pose_x_m=-2.6, pose_y_m=0.0, pose_theta_rad=0.0, pose_valid=True, ball_x_m=-2.7,
+        ball_y_m=0.3, ball_valid=True, ball_age_s=0.0, role=RoleIntent.GOALKEEPER, time_to_ball_s=1.0,
+        fallen=fallen, sequence=1))
+
+
+def test_a_ball_in_our_goal_area_is_left_to_the_keeper_while_it_is_up():
+    builder = PacketBuilder(SETUP)
+    pose, ball = RobotPose(-1.5, 0.5, math.pi, 0.1, 0.1, True), BallEstimate(-2.7, 0.3, 0.0, 0.0, 0.05, 0.0, True)
+    player = _player()
+    for k in range(10):
+        _tick(player, 0.1 * k, [builder.build(GameState.PLAYING, kick_off_team=11), _keeper_message()], pose=pose, ball=ball)
+    assert player.role == "striker" and player._keepers_ball
+    wait = player._walk_target
+    assert wait is not None and abs(wait[0] - (-3.0 + 0.6 + 0.4)) < 1e-6 and wait[1] < 0.3 - 0.5  # off the clearance's line
+    assert player.goalkeeper is None and player.team_config.keeper_owns_area
+    keeper = TeamPlayer(TeamPlayerConfig(team_number=11, player_number=1, team_index=0))
+    assert keeper.goalkeeper.config.yield_to_teammate is False  # nobody waits for it to yield
+    fallen = _player()
+    for k in range(10):
+        _tick(fallen, 0.1 * k, [builder.build(GameState.PLAYING, kick_off_team=11), _keeper_message(fallen=True)], pose=pose, ball=ball)
+    assert not fallen._keepers_ball  # a fallen keeper: the striker plays the ball

@@ -18,6 +18,7 @@ import math
 from dataclasses import dataclass, field, replace
 
 from robotstadium.behavior.avoid import AvoidConfig, Detour, avoid, detour
+from robotstadium.behavior.goalkeeper_config import in_goal_area
 from robotstadium.behavior.head_glance import GlanceConfig, HeadGlance
 from robotstadium.behavior.inputs import BehaviorInputs
 from robotstadium.behavior.roles import ROLES
@@ -80,6 +81,16 @@ class TeamPlayerConfig:
         look_ahead_m=0.45, stop_m=0.22, corridor_half_width_m=0.2, side_step_mps=0.0))
     #: the supporter's spot moves this far sideways off a robot standing on it
     support_clearance_m: float = 0.5
+    #: a ball in our goal area is the keeper's while it is up and heard: the field players wait
+    #: outside (a striker and its own keeper at one ball were 5 of a match's 6 falls between
+    #: teammates), and the keeper clears it without leaving it to them
+    keeper_owns_area: bool = True
+    keeper_area_enter_m: float = 0.1  # the keeper's own margins (goalkeeper_config)
+    keeper_area_leave_m: float = 0.4
+    #: the striker waiting for the keeper's clearance stands this far in front of the goal area
+    #: and this far towards the middle from the ball, off the clearance's line
+    keeper_wait_front_m: float = 0.4
+    keeper_wait_side_m: float = 0.8
     glance: GlanceConfig = field(default_factory=GlanceConfig)
     #: False: the paper's field player on every robot (no goalkeeper, no striker/supporter split),
     #: under the same game-state layer; the team a tournament plays the roles against
@@ -134,6 +145,7 @@ class TeamPlayer(Player):
         self.obstacles: tuple = ()
         self._walk_target: tuple[float, float] | None = None
         self._detour: Detour | None = None  # the robot we walk round on the way to a spot
+        self._keepers_ball = False  # the ball lies in our goal area and the keeper plays it
         self._now_s = 0.0
         self._last_sent_s = 0.0
         self._settle_until_s = -math.inf  # no walk of the layer's own before a kick or a get-up has settled
@@ -149,6 +161,8 @@ class TeamPlayer(Player):
         if self.is_goalkeeper:
             keeper = self.settings.role_config("goalkeeper")
             keeper = replace(keeper, common=replace(keeper.common, walk=walk))
+            if self.team_config.keeper_owns_area:
+                keeper = replace(keeper, yield_to_teammate=False)  # they wait outside: nobody to yield to
             self.goalkeeper = ROLES["goalkeeper"].build(keeper, self.field, None, time_s)
 
     def _put_at(self, pose: tuple[float, float, float]) -> None:
@@ -280,19 +294,45 @@ class TeamPlayer(Player):
         if self.goalkeeper is not None:
             return self._theirs(self.goalkeeper.step(inputs)[0])
         self.role = self._choose_role(t, inputs, heard)
-        if self.role == "striker" and decision.may_play_ball:
+        ball = team_ball(inputs.ball, heard, t, self.team_config.roles)
+        self._keepers_ball = self._keeper_plays(t, ball, heard, decision.attack_positive_x)
+        if self.role == "striker" and decision.may_play_ball and not self._keepers_ball:
             return self._theirs(self.behavior.step(inputs)[0])
         if inputs.motion.fallen != "upright":
             return self._mine(MotionRequest("get_up") if self.can_get_up else self._stand(), gently=False)
         if not decision.may_play_ball:
             return self._mine(self._stand())
-        ball = team_ball(inputs.ball, heard, t, self.team_config.roles)
         if not ball.valid:
             return self._mine(self._stand())
         own_goal_x = -self.field.half_length_m if decision.attack_positive_x else self.field.half_length_m
+        if self._keepers_ball and self.role == "striker":
+            x, y, heading = self._wait_for_keeper((ball.x_m, ball.y_m), own_goal_x)
+            return self._mine(self._go_to(inputs.pose, (x, y), heading))
         x, y, heading = support_target((ball.x_m, ball.y_m), own_goal_x, self.team_config.roles)
         x, y = self._clear_of_robots(x, y)
         return self._mine(self._go_to(inputs.pose, (x, y), heading))
+
+    def _keeper_plays(self, t: float, ball, heard: dict[int, TeamMessage], attack_positive_x: bool) -> bool:
+        """Whether the ball is the keeper's: in our goal area (entering and leaving at the keeper's
+        own margins) while the keeper is heard (within the last 2 s), up and in play."""
+        c = self.team_config
+        if not (c.keeper_owns_area and c.roles_enabled and ball.valid) or c.goalkeeper_number == 0:
+            return False
+        keeper = heard.get(c.goalkeeper_number)
+        if keeper is None or keeper.fallen or not keeper.pose_valid or keeper.role != RoleIntent.GOALKEEPER:
+            return False
+        own = "blue" if attack_positive_x else "yellow"
+        margin = c.keeper_area_leave_m if self._keepers_ball else c.keeper_area_enter_m
+        return in_goal_area((ball.x_m, ball.y_m), self.field, own, margin)
+
+    def _wait_for_keeper(self, ball_xy: tuple[float, float], own_goal_x: float) -> tuple[float, float, float]:
+        """In front of our goal area, towards the middle from the ball (off the clearance's line), facing it."""
+        c, f = self.team_config, self.field
+        sign = 1.0 if own_goal_x < 0 else -1.0
+        x = own_goal_x + sign * (f.goal_area_depth_m + c.keeper_wait_front_m)
+        side = -1.0 if ball_xy[1] > 0 else 1.0
+        y = max(-f.half_width_m + 0.3, min(f.half_width_m - 0.3, ball_xy[1] + side * c.keeper_wait_side_m))
+        return x, y, math.atan2(ball_xy[1] - y, ball_xy[0] - x)
 
     def _clear_of_robots(self, x: float, y: float) -> tuple[float, float]:
         """A support spot with a robot on it moves sideways, to the side with more field."""

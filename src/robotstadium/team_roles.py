@@ -30,7 +30,7 @@ class RoleConfig:
     turn_speed_radps: float = 0.4
     support_distance_m: float = 1.0  # behind the ball, towards our own goal *(choice)*
     support_side_offset_m: float = 0.6  # and to the side with more room
-    support_max_abs_x_m: float = 2.5
+    support_max_abs_x_m: float = 2.0  # in front of the goal areas (2.4 m out): the keeper's
     support_max_abs_y_m: float = 1.6
     team_ball_max_age_s: float = 3.0  # a teammate's ball this fresh stands in for our own
 
