@@ -20,7 +20,8 @@ from robotstadium.gamecontroller.sender import MatchSetup, PacketBuilder
 from robotstadium.motion.poses import STAND_POSE_RAD
 from robotstadium.representations import BallEstimate, MotionRequest, MotionStatus, RobotPose, SensorFrame
 from robotstadium.team_player import TeamPlayer, TeamPlayerConfig
-from robotstadium.team_roles import RoleClaim, choose_striker
+from robotstadium.gamecontroller.team_message import RoleIntent, TeamMessage, decode_team_message, encode_team_message
+from robotstadium.team_roles import NO_BALL_TIME_S, RoleClaim, choose_striker
 
 SETUP = MatchSetup(team_numbers=(11, 12))
 UPRIGHT = MotionStatus(motion="stand", done=True)
@@ -136,6 +137,11 @@ def test_penalised_player_stands_on_the_removal_spot_in_its_belief():
     pose = player.self_locator.pose
     assert math.hypot(pose.x_m - spot[0], pose.y_m - spot[1]) < 0.3
     assert abs(math.remainder(pose.theta_rad - spot[2], 2 * math.pi)) < 0.4
+    # ... and claims no ball while removed: its teammate strikes
+    player.role = "striker"
+    player.ball = BallEstimate(spot[0], spot[1] + 0.5, 0.0, 0.0, 0.05, 0.4, True)  # beside its touch-line spot
+    (message,) = [decode_team_message(d) for d in player.outgoing(_frame(1.0)) if d[:4] == b"RStm"]
+    assert message.role == RoleIntent.NONE and message.time_to_ball_s == NO_BALL_TIME_S
 
 
 def _pair_tick(a: TeamPlayer, b: TeamPlayer, t: float, packet: bytes, inbox: dict, state: dict) -> None:
@@ -234,6 +240,17 @@ def test_walking_to_a_spot_turns_first_then_walks_straight_then_turns_on_the_spo
     assert player._go_to(RobotPose(0.0, 0.0, 0.0), (2.0, 0.0), 0.0).kind == "stand"  # lost: look around
 
 
+def test_a_walk_to_a_spot_turns_early_round_a_robot_on_the_line_and_walks_straight_once_past():
+    from robotstadium.localization.robot_map import RobotObstacle
+    player = _player()
+    player.obstacles = (RobotObstacle(1.0, 0.0, False, "seen", 0.0),)
+    facing = RobotPose(0.0, 0.0, 0.0, 0.1, 0.1, True)
+    round_it = _walked(player, facing, (2.0, 0.0), 0.0)
+    assert round_it.vtheta_radps < 0.0  # turns right, 1 m before the robot (keep right)
+    past = _walked(player, RobotPose(1.3, -0.5, 0.0, 0.1, 0.1, True), (2.0, 0.0), 0.0)
+    assert player._detour is None and past.vtheta_radps >= 0.0  # beside it: straight for the spot
+
+
 def test_the_layers_walks_ramp_up_from_a_standstill_and_wait_for_a_kick_to_settle():
     player, w = _player(), TeamPlayerConfig(11, 2, 0).walk
     pose = RobotPose(0.0, 0.0, math.pi, 0.1, 0.1, True)  # the spot behind: a turn at the full rate is wanted
@@ -285,3 +302,28 @@ def test_in_the_half_time_break_the_player_knows_it_is_carried_to_its_start_spot
     pose = player.self_locator.pose
     assert request.kind == "stand" and (pose.x_m, pose.y_m) == pytest.approx(team_setup.start_spot(3, 2, False)[:2], abs=0.05)
     assert pose.x_m > 0  # team 0 defends the +x half after the swap
+
+
+def _keeper_message(fallen: bool = False) -> bytes:
+    return encode_team_message(TeamMessage(
+        team=11, player=1, pose_x_m=-2.6, pose_y_m=0.0, pose_theta_rad=0.0, pose_valid=True, ball_x_m=-2.7,
+        ball_y_m=0.3, ball_valid=True, ball_age_s=0.0, role=RoleIntent.GOALKEEPER, time_to_ball_s=1.0,
+        fallen=fallen, sequence=1))
+
+
+def test_a_ball_in_our_goal_area_is_left_to_the_keeper_while_it_is_up():
+    builder = PacketBuilder(SETUP)
+    pose, ball = RobotPose(-1.5, 0.5, math.pi, 0.1, 0.1, True), BallEstimate(-2.7, 0.3, 0.0, 0.0, 0.05, 0.0, True)
+    player = _player()
+    for k in range(10):
+        _tick(player, 0.1 * k, [builder.build(GameState.PLAYING, kick_off_team=11), _keeper_message()], pose=pose, ball=ball)
+    assert player.role == "striker" and player._keepers_ball
+    wait = player._walk_target
+    assert wait is not None and abs(wait[0] - (-3.0 + 0.6 + 0.4)) < 1e-6 and wait[1] < 0.3 - 0.5  # off the clearance's line
+    assert player.goalkeeper is None and player.team_config.keeper_owns_area
+    keeper = TeamPlayer(TeamPlayerConfig(team_number=11, player_number=1, team_index=0))
+    assert keeper.goalkeeper.config.yield_to_teammate is False  # nobody waits for it to yield
+    fallen = _player()
+    for k in range(10):
+        _tick(fallen, 0.1 * k, [builder.build(GameState.PLAYING, kick_off_team=11), _keeper_message(fallen=True)], pose=pose, ball=ball)
+    assert not fallen._keepers_ball  # a fallen keeper: the striker plays the ball

@@ -17,7 +17,8 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field, replace
 
-from robotstadium.behavior.avoid import AvoidConfig, avoid
+from robotstadium.behavior.avoid import AvoidConfig, Detour, avoid, detour
+from robotstadium.behavior.goalkeeper_config import in_goal_area
 from robotstadium.behavior.head_glance import GlanceConfig, HeadGlance
 from robotstadium.behavior.inputs import BehaviorInputs
 from robotstadium.behavior.roles import ROLES
@@ -37,7 +38,7 @@ from robotstadium.player import Player, PlayerConfig
 from robotstadium.player_settings import DEFAULT_PLAYER_SETTINGS, PlayerSettings
 from robotstadium.representations import HeadRequest, MotionRequest, RobotPose, SensorFrame
 from robotstadium.team_roles import (
-    CAUTIOUS_WALK, RoleClaim, RoleConfig, TeamTuning, choose_striker, claims_from_messages, support_target, team_ball, time_to_ball_s,
+    CAUTIOUS_WALK, NO_BALL_TIME_S, RoleClaim, RoleConfig, TeamTuning, choose_striker, claims_from_messages, support_target, team_ball, time_to_ball_s,
 )
 from robotstadium import team_setup
 from robotstadium.geometry import wrap_rad
@@ -73,10 +74,23 @@ class TeamPlayerConfig:
     spot_std_theta_rad: float = 0.15
     set_piece: SetPieceConfig = field(default_factory=SetPieceConfig)
     avoid: AvoidConfig = field(default_factory=AvoidConfig)
-    #: within this of the ball the striker contests it: other robots near it are not avoided
+    #: within this of the ball the striker contests it: an opponent near it is only not walked
+    #: into (`contest_avoid`: a standstill just short of touching, no step aside)
     contest_ball_within_m: float = 0.5
+    contest_avoid: AvoidConfig = field(default_factory=lambda: AvoidConfig(
+        look_ahead_m=0.45, stop_m=0.22, corridor_half_width_m=0.2, side_step_mps=0.0))
     #: the supporter's spot moves this far sideways off a robot standing on it
     support_clearance_m: float = 0.5
+    #: a ball in our goal area is the keeper's while it is up and heard: the field players wait
+    #: outside (a striker and its own keeper at one ball were 5 of a match's 6 falls between
+    #: teammates), and the keeper clears it without leaving it to them
+    keeper_owns_area: bool = True
+    keeper_area_enter_m: float = 0.1  # the keeper's own margins (goalkeeper_config)
+    keeper_area_leave_m: float = 0.4
+    #: the striker waiting for the keeper's clearance stands this far in front of the goal area
+    #: and this far towards the middle from the ball, off the clearance's line
+    keeper_wait_front_m: float = 0.4
+    keeper_wait_side_m: float = 0.8
     glance: GlanceConfig = field(default_factory=GlanceConfig)
     #: False: the paper's field player on every robot (no goalkeeper, no striker/supporter split),
     #: under the same game-state layer; the team a tournament plays the roles against
@@ -130,6 +144,8 @@ class TeamPlayer(Player):
         self.robot_map = RobotMap("cyan" if c.team_index == 0 else "magenta")
         self.obstacles: tuple = ()
         self._walk_target: tuple[float, float] | None = None
+        self._detour: Detour | None = None  # the robot we walk round on the way to a spot
+        self._keepers_ball = False  # the ball lies in our goal area and the keeper plays it
         self._now_s = 0.0
         self._last_sent_s = 0.0
         self._settle_until_s = -math.inf  # no walk of the layer's own before a kick or a get-up has settled
@@ -145,6 +161,8 @@ class TeamPlayer(Player):
         if self.is_goalkeeper:
             keeper = self.settings.role_config("goalkeeper")
             keeper = replace(keeper, common=replace(keeper.common, walk=walk))
+            if self.team_config.keeper_owns_area:
+                keeper = replace(keeper, yield_to_teammate=False)  # they wait outside: nobody to yield to
             self.goalkeeper = ROLES["goalkeeper"].build(keeper, self.field, None, time_s)
 
     def _put_at(self, pose: tuple[float, float, float]) -> None:
@@ -185,19 +203,25 @@ class TeamPlayer(Player):
         self.obstacles = self.robot_map.obstacles(t, told)
 
     def _around_robots(self, inputs: BehaviorInputs, request: MotionRequest) -> MotionRequest:
-        """Every walk bent round the robots we know of; near the ball only round teammates (an
-        opponent there is contested, a teammate walked into is a fall for nothing)."""
+        """Every walk bent round the robots we know of; near the ball an opponent is contested
+        (the walk only stops short of touching it: walked into, it falls and the foul is ours),
+        a teammate walked round (walked into, a fall for nothing)."""
         if request.kind != "walk":
             return request
+        c = self.team_config
         target = self._walk_target
         ball = inputs.ball
-        obstacles = self.obstacles
+        obstacles, contested = self.obstacles, ()
         if target is None and ball.valid:  # the automaton walks to the ball
-            if math.hypot(ball.x_m - inputs.pose.x_m, ball.y_m - inputs.pose.y_m) < self.team_config.contest_ball_within_m:
-                obstacles = tuple(o for o in obstacles if o.teammate)
+            if math.hypot(ball.x_m - inputs.pose.x_m, ball.y_m - inputs.pose.y_m) < c.contest_ball_within_m:
+                obstacles = tuple(o for o in self.obstacles if o.teammate)
+                contested = tuple(o for o in self.obstacles if not o.teammate)
             target = (ball.x_m, ball.y_m)
         velocity = (request.vx_mps, request.vy_mps, request.vtheta_radps)
-        bent, blocked = avoid(velocity, inputs.pose, [(o.x_m, o.y_m) for o in obstacles], target, self.team_config.avoid)
+        bent, blocked = avoid(velocity, inputs.pose, [(o.x_m, o.y_m) for o in obstacles], target, c.avoid)
+        if contested:
+            bent, stopped = avoid(bent, inputs.pose, [(o.x_m, o.y_m) for o in contested], None, c.contest_avoid)
+            blocked = blocked or stopped
         return replace(request, vx_mps=bent[0], vy_mps=bent[1], vtheta_radps=bent[2]) if blocked else request
 
     def _decide(self, frame: SensorFrame, inputs: BehaviorInputs) -> MotionRequest:
@@ -270,19 +294,45 @@ class TeamPlayer(Player):
         if self.goalkeeper is not None:
             return self._theirs(self.goalkeeper.step(inputs)[0])
         self.role = self._choose_role(t, inputs, heard)
-        if self.role == "striker" and decision.may_play_ball:
+        ball = team_ball(inputs.ball, heard, t, self.team_config.roles)
+        self._keepers_ball = self._keeper_plays(t, ball, heard, decision.attack_positive_x)
+        if self.role == "striker" and decision.may_play_ball and not self._keepers_ball:
             return self._theirs(self.behavior.step(inputs)[0])
         if inputs.motion.fallen != "upright":
             return self._mine(MotionRequest("get_up") if self.can_get_up else self._stand(), gently=False)
         if not decision.may_play_ball:
             return self._mine(self._stand())
-        ball = team_ball(inputs.ball, heard, t, self.team_config.roles)
         if not ball.valid:
             return self._mine(self._stand())
         own_goal_x = -self.field.half_length_m if decision.attack_positive_x else self.field.half_length_m
+        if self._keepers_ball and self.role == "striker":
+            x, y, heading = self._wait_for_keeper((ball.x_m, ball.y_m), own_goal_x)
+            return self._mine(self._go_to(inputs.pose, (x, y), heading))
         x, y, heading = support_target((ball.x_m, ball.y_m), own_goal_x, self.team_config.roles)
         x, y = self._clear_of_robots(x, y)
         return self._mine(self._go_to(inputs.pose, (x, y), heading))
+
+    def _keeper_plays(self, t: float, ball, heard: dict[int, TeamMessage], attack_positive_x: bool) -> bool:
+        """Whether the ball is the keeper's: in our goal area (entering and leaving at the keeper's
+        own margins) while the keeper is heard (within the last 2 s), up and in play."""
+        c = self.team_config
+        if not (c.keeper_owns_area and c.roles_enabled and ball.valid) or c.goalkeeper_number == 0:
+            return False
+        keeper = heard.get(c.goalkeeper_number)
+        if keeper is None or keeper.fallen or not keeper.pose_valid or keeper.role != RoleIntent.GOALKEEPER:
+            return False
+        own = "blue" if attack_positive_x else "yellow"
+        margin = c.keeper_area_leave_m if self._keepers_ball else c.keeper_area_enter_m
+        return in_goal_area((ball.x_m, ball.y_m), self.field, own, margin)
+
+    def _wait_for_keeper(self, ball_xy: tuple[float, float], own_goal_x: float) -> tuple[float, float, float]:
+        """In front of our goal area, towards the middle from the ball (off the clearance's line), facing it."""
+        c, f = self.team_config, self.field
+        sign = 1.0 if own_goal_x < 0 else -1.0
+        x = own_goal_x + sign * (f.goal_area_depth_m + c.keeper_wait_front_m)
+        side = -1.0 if ball_xy[1] > 0 else 1.0
+        y = max(-f.half_width_m + 0.3, min(f.half_width_m - 0.3, ball_xy[1] + side * c.keeper_wait_side_m))
+        return x, y, math.atan2(ball_xy[1] - y, ball_xy[0] - x)
 
     def _clear_of_robots(self, x: float, y: float) -> tuple[float, float]:
         """A support spot with a robot on it moves sideways, to the side with more field."""
@@ -326,6 +376,15 @@ class TeamPlayer(Player):
             return self._stand(head=HeadRequest("sweep", pitch_rad=0.35))
         self._standing_at = None
         w = c.walk
+        self._detour = detour((pose.x_m, pose.y_m), target_xy, [(o.x_m, o.y_m) for o in self.obstacles], self._detour,
+                              c.avoid, self.field.half_width_m)
+        if self._detour is not None:  # aim beside the robot in the way, facing the aim
+            ax, ay = self._detour.aim_xy[0] - pose.x_m, self._detour.aim_xy[1] - pose.y_m
+            aim = (cos * ax + sin * ay, -sin * ax + cos * ay)
+            vx, vy, vth = walk_velocities(aim, None, w)
+            if abs(math.atan2(aim[1], aim[0])) < c.heading_deadband_rad:
+                vth = 0.0
+            return self._ramped_walk(vx, vy, vth)
         if math.hypot(*rel) > w.face_target_beyond_m:
             vx, vy, vth = walk_velocities(rel, None, w)  # turn to face the spot, then walk straight
             if abs(math.atan2(rel[1], rel[0])) < c.heading_deadband_rad:
@@ -426,12 +485,17 @@ class TeamPlayer(Player):
         pose, ball = self.pose, self.ball
         intent = {"goalkeeper": RoleIntent.GOALKEEPER, "striker": RoleIntent.STRIKER,
                   "supporter": RoleIntent.SUPPORTER}.get(self.role, RoleIntent.NONE)
+        # removed from the field: no claim on the ball (a striker standing on the touch line
+        # kept its role and its bonus, and its teammate stayed supporter while nobody played)
+        removed = self.decision is not None and self.decision.action == "stand_still"
+        if removed and intent != RoleIntent.GOALKEEPER:
+            intent = RoleIntent.NONE
         return TeamMessage(
             team=self.team_config.team_number, player=self.team_config.player_number,
             pose_x_m=_clip(pose.x_m), pose_y_m=_clip(pose.y_m), pose_theta_rad=wrap_rad(_clip(pose.theta_rad)),
             pose_valid=pose.valid, ball_x_m=_clip(ball.x_m), ball_y_m=_clip(ball.y_m), ball_valid=ball.valid,
             ball_age_s=min(60.0, max(0.0, t - ball.last_seen_s)) if ball.valid else 60.0,
-            role=intent, time_to_ball_s=self._time_to_ball(t),
+            role=intent, time_to_ball_s=NO_BALL_TIME_S if removed else self._time_to_ball(t),
             fallen=self.status.fallen != "upright", sequence=self._sequence,
         )
 
