@@ -62,3 +62,11 @@ def test_an_interrupted_row_gives_its_table_from_what_it_stored(tmp_path):
     first_two = ab.stored(tmp_path, 2)
     assert first_two["episodes"] == 2 and first_two["goal_rate"] == 0.5
     assert ab.stored(tmp_path, 10)["time_to_goal_s_median"] == 11.0
+
+
+def test_a_table_of_some_rows_marks_the_others_unmeasured_without_a_command():
+    summary = {"goal_rate": 1.0, "episodes": 2, "outcomes": {"goal": 2}, "time_to_goal_s_median": 15.0}
+    text = ab.table({"default": summary}, {"default": "robotstadium eval --episodes 2"}, None)
+    switched = [d for d in DEPARTURES if d.key is not None]
+    assert text.count("not measured | - | - | - |") == len(switched)
+    assert "| none: the default, ours everywhere | | | | 1.00 (2/2) | 15.0 |" in text

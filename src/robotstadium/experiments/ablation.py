@@ -129,8 +129,9 @@ def table(results: dict[str, dict], commands: dict[str, str], disturb: str | Non
             lines.append(f"| {d.name} | {_cell(d.paper)} | {_cell(d.ours)} | {_cell(d.why)} | no switch | - | - | - |")
             continue
         if name not in results:
+            command = f"`{commands[name]}`" if name in commands else "-"  # a row outside --only
             lines.append(f"| {d.name} (`{d.key}`) | {_cell(d.paper)} | {_cell(d.ours)} | {_cell(d.why)} | "
-                         f"not measured | - | - | `{commands[name]}` |")
+                         f"not measured | - | - | {command} |")
             continue
         r = results[name]
         lines.append(f"| {d.name} (`{d.key}`) | {_cell(d.paper)} | {_cell(d.ours)} | {_cell(d.why)} | {_rate(r)} | "

@@ -7,6 +7,8 @@ import subprocess
 import sys
 
 _CHOSEN: str | None = None
+_FAILED: str | None = None  # why the first choice found no backend: a later call says that, not what followed
+_PROBE_TIMEOUT_S = 180.0  # a starved probe (nice 19 beside a loaded machine) took over 60 s to make its context
 _PACKAGES = {"egl": "libegl1 libegl-mesa0 libgl1-mesa-dri", "osmesa": "libosmesa6"}
 
 
@@ -23,9 +25,10 @@ def _probe(backend: str) -> str | None:
     )
     env = dict(os.environ, MUJOCO_GL=backend, PYOPENGL_PLATFORM=backend)
     try:
-        res = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True, timeout=60)
+        res = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True,
+                             timeout=_PROBE_TIMEOUT_S)
     except subprocess.TimeoutExpired:
-        return "timed out creating a context"
+        return f"timed out creating a context ({_PROBE_TIMEOUT_S:g} s)"
     if res.returncode == 0:
         return None
     lines = (res.stderr or res.stdout).strip().splitlines()
@@ -34,9 +37,11 @@ def _probe(backend: str) -> str | None:
 
 def choose_backend() -> str:
     """Pick and export MUJOCO_GL before mujoco's renderer is first used. Cached per process."""
-    global _CHOSEN
+    global _CHOSEN, _FAILED
     if _CHOSEN:
         return _CHOSEN
+    if _FAILED is not None:  # mujoco_gl's import-time choice failed and let physics go on: its reason
+        raise RenderingUnavailable(_FAILED)
     if "mujoco" in sys.modules and os.environ.get("MUJOCO_GL") is None:
         raise RenderingUnavailable("mujoco was imported before robotstadium.stadium: set MUJOCO_GL=egl or osmesa")
     wanted = os.environ.get("MUJOCO_GL")
@@ -56,6 +61,5 @@ def choose_backend() -> str:
         os.environ.setdefault("LP_NUM_THREADS", "0")
         _CHOSEN = backend
         return backend
-    raise RenderingUnavailable(
-        "no headless OpenGL backend works. " + "; ".join(reasons) + ". Run `make setup` as root to install them."
-    )
+    _FAILED = "no headless OpenGL backend works. " + "; ".join(reasons) + ". Run `make setup` as root to install them."
+    raise RenderingUnavailable(_FAILED)
