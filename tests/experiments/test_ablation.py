@@ -70,3 +70,9 @@ def test_a_table_of_some_rows_marks_the_others_unmeasured_without_a_command():
     switched = [d for d in DEPARTURES if d.key is not None]
     assert text.count("not measured | - | - | - |") == len(switched)
     assert "| none: the default, ours everywhere | | | | 1.00 (2/2) | 15.0 |" in text
+
+
+def test_episodes_that_failed_to_run_are_named_beside_the_goal_rate():
+    summary = {"goal_rate": 0.0, "episodes": 40, "outcomes": {"error": 40}, "time_to_goal_s_median": None}
+    text = ab.table({"default": summary}, {"default": "robotstadium eval"}, None)
+    assert "0.00 (0/40), 40 failed to run" in text

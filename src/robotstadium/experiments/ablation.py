@@ -101,7 +101,8 @@ def stored(out: Path, episodes: int) -> dict | None:
 
 def _rate(summary: dict) -> str:
     goals = summary.get("outcomes", {}).get("goal", 0)
-    return f"{summary['goal_rate']:.2f} ({goals}/{summary['episodes']})"
+    errors = summary.get("outcomes", {}).get("error", 0)  # episodes that crashed are no misses of the player
+    return f"{summary['goal_rate']:.2f} ({goals}/{summary['episodes']})" + (f", {errors} failed to run" if errors else "")
 
 
 def _median(summary: dict) -> str:
