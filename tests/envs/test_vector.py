@@ -1,4 +1,4 @@
-"""async_vector_env: gymnasium's AsyncVectorEnv, each worker kept on one core."""
+"""async_vector_env: gymnasium's AsyncVectorEnv, each worker kept on one core when asked."""
 
 from __future__ import annotations
 
@@ -25,7 +25,7 @@ def test_a_bad_number_of_environments_names_itself(bad):
 
 @pytest.mark.skipif(not hasattr(os, "sched_getaffinity"), reason="no CPU affinity on this platform")
 def test_two_pinned_workers_step_the_soccer_environment_each_on_its_own_core():
-    envs = async_vector_env(2, time_limit_s=5.0)
+    envs = async_vector_env(2, pin_workers=True, time_limit_s=5.0)
     try:
         obs, _ = envs.reset(seed=3)
         assert obs["camera"].shape == (2, 120, 160, 3)

@@ -4,9 +4,9 @@ Rounds of three measurements each, alternately (the load of a shared machine dri
 minutes, and the median of the rounds' ratios is fairer than one long pair):
 - single: one environment stepped in this process;
 - vector: gymnasium's AsyncVectorEnv (defaults: shared memory, copied observations, autoreset)
-  with 2 environments, one worker process each kept on its own core (`envs.vector`), one vector
-  step per batch of 2 actions; `vector_speedup_2_unpinned` the same with the workers free to move
-  (gymnasium's plain behaviour), stepped in the same rounds;
+  with 2 environments, one worker process each, one vector step per batch of 2 actions;
+  `vector_speedup_2_pinned` the same with each worker kept on its own core (`envs.vector`,
+  `pin_workers=True`), stepped in the same rounds;
 - independent: the same two worker processes each stepping its own environment through the
   round's actions by itself (one `call`, no message per step): what two processes at once give on
   this machine without any vectoriser, the ceiling of `vector_speedup_2`.
@@ -75,7 +75,7 @@ def _vector(make, pin_workers: bool):
     return AsyncVectorEnv(pinned_factories([make, make], pin_workers), context="spawn")
 
 
-def vector_overhead_ms(steps: int, seed: int, rounds: int = 3, pin_workers: bool = True) -> float:
+def vector_overhead_ms(steps: int, seed: int, rounds: int = 3, pin_workers: bool = False) -> float:
     """Median over rounds of the wall ms per vector step of AsyncVectorEnv over two no-op envs."""
     from robotstadium.envs.bench import walking_actions
 
@@ -124,14 +124,14 @@ def vector_speedup(steps: int, seed: int, rounds: int = 5) -> dict:
 
     single = bench_env()
     single.reset(seed=seed)
-    envs, unpinned = _vector(bench_env, True), _vector(bench_env, False)
+    envs, pinned = _vector(bench_env, False), _vector(bench_env, True)
     actions = walking_actions(seed, steps * rounds + 1)
     batch = [{k: np.stack([a[k]] * 2) for k in a} for a in actions]
     got: dict[str, list[float]] = {k: [] for k in ("vector", "independent", "vector_cpu", "independent_cpu",
                                                    "rate", "ms_single", "ms_workers", "ms_main", "ms_independent",
-                                                   "vector_over_independent", "unpinned")}
+                                                   "vector_over_independent", "pinned")}
     try:
-        for vector in (envs, unpinned):
+        for vector in (envs, pinned):
             vector.reset(seed=seed)
             vector.step(batch[0])  # the first step pays for compiled kernels and the camera's context
         single.step(actions[0])
@@ -146,8 +146,8 @@ def vector_speedup(steps: int, seed: int, rounds: int = 5) -> dict:
             workers1 = processes_cpu_s(workers)
             t0 = time.perf_counter()
             for action in batch[chunk]:
-                unpinned.step(action)
-            got["unpinned"].append(2 * wall_single / (time.perf_counter() - t0))
+                pinned.step(action)
+            got["pinned"].append(2 * wall_single / (time.perf_counter() - t0))
             played = envs.call("play", actions[chunk], seed)
             wall_independent = max(wall for wall, _ in played)
             cpu_independent = sum(cpu for _, cpu in played)
@@ -165,13 +165,13 @@ def vector_speedup(steps: int, seed: int, rounds: int = 5) -> dict:
                 got["ms_workers"].append(1e3 * (workers1 - workers0) / (2 * steps))
     finally:
         envs.close()
-        unpinned.close()
+        pinned.close()
         single.close()
     complete = len(got["vector_cpu"]) == rounds
     return {"vector_2_steps_per_s": _median(got["rate"], 2),
             "vector_speedup_2": _median(got["vector"], 3),
             "vector_speedup_2_rounds": [round(r, 3) for r in got["vector"]],
-            "vector_speedup_2_unpinned": _median(got["unpinned"], 3),
+            "vector_speedup_2_pinned": _median(got["pinned"], 3),
             "vector_speedup_2_cpu": _median(got["vector_cpu"], 3) if complete else None,
             "independent_speedup_2": _median(got["independent"], 3),
             "independent_speedup_2_rounds": [round(r, 3) for r in got["independent"]],
@@ -179,7 +179,7 @@ def vector_speedup(steps: int, seed: int, rounds: int = 5) -> dict:
             "vector_over_independent": _median(got["vector_over_independent"], 3),
             "vector_steps_per_round": steps,
             "vector_overhead_ms_per_step": vector_overhead_ms(1000, seed),
-            "vector_overhead_ms_per_step_unpinned": vector_overhead_ms(1000, seed, pin_workers=False),
+            "vector_overhead_ms_per_step_pinned": vector_overhead_ms(1000, seed, pin_workers=True),
             "cpu_ms_per_env_step_single": _median(got["ms_single"], 3),
             "cpu_ms_per_env_step_independent": _median(got["ms_independent"], 3),
             "cpu_ms_per_env_step_vector_workers": _median(got["ms_workers"], 3) if complete else None,

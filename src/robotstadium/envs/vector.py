@@ -1,16 +1,17 @@
-"""Several environments at once: gymnasium's AsyncVectorEnv, with each worker process kept on one core.
+"""Several environments at once: gymnasium's AsyncVectorEnv, each worker process on one core if asked.
 
     envs = async_vector_env(2, time_limit_s=60.0)          # NaoSoccer-v0, two workers
-    envs = async_vector_env(4, env_id="robotstadium/NaoSoccerJoints-v0", pin_workers=False)
+    envs = async_vector_env(4, env_id="robotstadium/NaoSoccerJoints-v0", pin_workers=True)
 
-Why pin: a vector step is a barrier (the main process sends both actions, waits for both results).
-With the workers free to move, the scheduler puts a worker that has just been woken on whichever
-core is idle, and on this 2-core VM that migration, with its cold caches and the wake-up of an idle
-virtual CPU, costs more than the step's own work: over two no-op environments of NaoSoccer-v0's
-spaces one vector step took 2.3-2.8 ms unpinned and 0.86-0.99 ms pinned (scratch measure, same
-machine, minutes apart). Worker i keeps to core i modulo the cores this process may use; the main
-process, which mostly waits, stays free. `pin_workers=False` gives gymnasium's plain behaviour, and
-where the platform has no `os.sched_setaffinity` (macOS, Windows) pinning is skipped.
+Why pinning is offered: a vector step is a barrier (the main process sends both actions, waits
+for both results), and a worker woken on another core than its last one starts with cold caches.
+Measured on this 2-core VM (`robotstadium env-bench --sections vector --json`, pinned and
+unpinned vectors stepped in the same rounds), it does not settle it: vector_speedup_2 pinned
+against unpinned 1.371 / 0.759, 0.963 / 1.059 and 1.26 / 1.166 in three runs with the host's
+steal at 6 %, 24 % and 0.1 %. So gymnasium's plain behaviour is the default and pinning an option
+(`pin_workers=True`): worker i keeps to core i modulo the cores this process may use; the main
+process, which mostly waits, stays free. Where the platform has no `os.sched_setaffinity`
+(macOS, Windows) pinning is skipped.
 """
 
 from __future__ import annotations
@@ -65,7 +66,7 @@ def pinned_factories(makers: list[Callable[[], gym.Env]], pin_workers: bool = Tr
     return [PinnedFactory(cpus[i % len(cpus)] if pin_workers else None, make) for i, make in enumerate(makers)]
 
 
-def async_vector_env(num_envs: int = 2, *, env_id: str = DEFAULT_ENV_ID, pin_workers: bool = True,
+def async_vector_env(num_envs: int = 2, *, env_id: str = DEFAULT_ENV_ID, pin_workers: bool = False,
                      context: str | None = "spawn", vector_kwargs: dict[str, Any] | None = None,
                      **env_kwargs: Any) -> AsyncVectorEnv:
     """`num_envs` copies of `env_id` made with `env_kwargs`, in gymnasium's AsyncVectorEnv.
