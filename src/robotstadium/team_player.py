@@ -84,9 +84,8 @@ class TeamPlayerConfig:
     #: a ball in our goal area is the keeper's while it is up and heard: the field players wait
     #: outside (a striker and its own keeper at one ball were 5 of a match's 6 falls between
     #: teammates), and the keeper clears it without leaving it to them
+    #: (entering and leaving the area at the keeper's own margins, GoalkeeperConfig.area_*_margin_m)
     keeper_owns_area: bool = True
-    keeper_area_enter_m: float = 0.1  # the keeper's own margins (goalkeeper_config)
-    keeper_area_leave_m: float = 0.4
     #: the striker waiting for the keeper's clearance stands this far in front of the goal area
     #: and this far towards the middle from the ball, off the clearance's line
     keeper_wait_front_m: float = 0.4
@@ -322,7 +321,8 @@ class TeamPlayer(Player):
         if keeper is None or keeper.fallen or not keeper.pose_valid or keeper.role != RoleIntent.GOALKEEPER:
             return False
         own = "blue" if attack_positive_x else "yellow"
-        margin = c.keeper_area_leave_m if self._keepers_ball else c.keeper_area_enter_m
+        area = self.settings.role_config("goalkeeper")
+        margin = area.area_exit_margin_m if self._keepers_ball else area.area_entry_margin_m
         return in_goal_area((ball.x_m, ball.y_m), self.field, own, margin)
 
     def _wait_for_keeper(self, ball_xy: tuple[float, float], own_goal_x: float) -> tuple[float, float, float]:

@@ -4,7 +4,7 @@
     robotstadium/NaoSoccerJoints-v0  the same scenario with 21 joint targets at 50 Hz
     match_parallel_env(...)          the refereed match as a PettingZoo ParallelEnv
     FsmPolicy                        the paper's automaton playing NaoSoccer-v0 from its observations
-    async_vector_env(n, ...)         n environments in gymnasium's AsyncVectorEnv, a core per worker
+    async_vector_env(n, ...)         n environments in gymnasium's AsyncVectorEnv (a core per worker if asked)
 
 Needs the `[rl]` extra (gymnasium, pettingzoo). Importing this package registers the ids.
 """
