@@ -20,7 +20,8 @@ def ablation(
     time_limit: Optional[float] = typer.Option(None, "--time-limit", help="simulated seconds per episode"),
     only: Optional[str] = typer.Option(None, "--only", help="comma-separated rows (default: all)"),
     out: Path = typer.Option(Path("runs/ablation"), "--out", help="one eval folder per row and disturbance"),
-    readme: Optional[Path] = typer.Option(None, "--readme", help="replace this file's ablation section"),
+    readme: Optional[Path] = typer.Option(None, "--readme", help="replace the tables played in this "
+                                                         "file's ablation section (the others are kept)"),
     from_stored: bool = typer.Option(False, "--stored", help="play nothing: the table from the episodes the "
                                      "folders hold (an interrupted ablation; rows say how many)"),
     json_out: bool = typer.Option(False, "--json"),
@@ -45,7 +46,7 @@ def ablation(
         check_file(readme, "--readme")
     selected = ab.select(only)
     profiles: list[str | None] = list(disturb) if disturb else [None]
-    tables, measured = [], {}
+    played, measured = {}, {}
     for profile in profiles:
         results, commands = {}, {}
         for k, row in enumerate(selected, 1):
@@ -58,15 +59,16 @@ def ablation(
                                                  out / ab.folder(row, profile)))
             if result is not None:
                 results[row.name] = result
-        tables.append(ab.table(results, commands, profile))
+        invocation = f"robotstadium ablation --episodes {episodes} --jobs {jobs} --seed {seed}" + (
+            f" --disturb {profile}" if profile else "") + (f" --time-limit {time_limit:g}" if time_limit else "") + (
+            f" --only {only}" if only else "") + (" --stored" if from_stored else "")
+        played[ab.heading(profile)] = ab.table(results, commands, profile, invocation)
         measured[profile or "none"] = {name: {k: r.get(k) for k in ("goal_rate", "time_to_goal_s_median",
                                                                       "falls_per_episode", "episodes")}
                                        for name, r in results.items()}
-    invocation = f"robotstadium ablation --episodes {episodes} --jobs {jobs} --seed {seed}" + "".join(
-        f" --disturb {p}" for p in profiles if p) + (f" --time-limit {time_limit:g}" if time_limit else "") + (
-        f" --only {only}" if only else "") + (" --readme README.md" if readme else "") + (
-        " --stored" if from_stored else "")
-    text = ab.section(tables, episodes, invocation)
+    # with --readme, the tables of disturbances not played now stay as they were measured
+    kept = ab.kept_tables(readme.read_text()) if readme is not None else {}
+    text = ab.section(ab.merged(played, kept), episodes)
     out.mkdir(parents=True, exist_ok=True)
     write_text(out / "ablation.md", text)
     if readme is not None:
