@@ -177,3 +177,41 @@ def test_a_rise_whose_crouch_sits_on_the_feet_goes_on_rising():
     while not quick.done(t):
         t = _play(get_up, t, 0.05, "fallen_front", crouch_on_feet_pitch_rad)
         assert get_up._player is quick and get_up.attempts == 1
+
+
+class _ScriptedEngine:
+    """Reports lying from 2.5 s, a finished get-up at 3.0 s, lying again at 3.5 s (a rise that
+    toppled over at its end), and a get-up that lasts from `second_rise_s` on (None: never)."""
+
+    def __init__(self, second_rise_s):
+        self.second_rise_s = second_rise_s
+
+    def step(self, frame, request):
+        from robotstadium.representations import ActuatorCommand, MotionStatus
+
+        t = frame.time_s
+        up = (3.0 <= t < 3.5) or (self.second_rise_s is not None and t >= self.second_rise_s) or t < 2.5
+        status = MotionStatus(motion="get_up_back", done=up and request.kind == "get_up",
+                              fallen="upright" if up else "fallen_back", request_id=request.request_id)
+        return ActuatorCommand(STAND_POSE_RAD.copy(), np.ones(nao.JOINT_COUNT)), status
+
+
+@pytest.mark.parametrize("second_rise_s", [5.0, None])
+def test_a_get_up_counts_only_when_the_robot_is_still_standing_a_while_later(sim, monkeypatch, second_rise_s):
+    from robotstadium.representations import MotionRequest
+    from robotstadium.tools import motion_bench_getups as bench
+    from robotstadium.stadium.simulation import Placement
+
+    def start(sim_, seed, walking):
+        frames = sim_.reset(seed, [Placement(-1.0, 0.0, 0.0)])
+        return frames, _ScriptedEngine(second_rise_s), MotionRequest(request_id=1)
+
+    monkeypatch.setattr(bench, "start_trial", start)
+    monkeypatch.setattr(bench, "shove", lambda *a: None)  # the robot really stands: truth says upright
+    trial = bench.get_up_after_push(sim, 0, 0.0, walking=False, limit_s=8.0)
+    assert trial.fell
+    if second_rise_s is None:
+        assert not trial.stood_up and trial.time_to_stand_s == math.inf
+    else:
+        assert trial.stood_up and trial.requests == 2
+        assert trial.time_to_stand_s == pytest.approx(second_rise_s - 2.0, abs=0.05)

@@ -6,7 +6,9 @@ its arms and legs anywhere. Here a robot standing or walking (every other trial)
 a seeded direction hard enough to topple it, and the motion engine is asked to get up the way
 the field player's E8 asks: a `get_up` request once it lies, a fresh one when the last has ended
 with the robot still down or has run for the behavior's get-up timeout. Judged from ground truth:
-standing on its feet, and how long it took from the shove.
+standing on its feet and still standing `STAY_UP_S` later (a rise that topples over at its end
+has not stood; the trial goes on as E8 would), and how long it took from the shove to the
+standing that lasted.
 """
 
 from __future__ import annotations
@@ -24,6 +26,7 @@ from robotstadium.stadium.simulation import Simulation, StadiumConfig
 from robotstadium.tools.motion_bench_pushes import shove, start_trial
 
 PUSH_FORCE_N = 40.0  # the pushes section: 35 N toppled 7 of 8
+STAY_UP_S = 1.5  # as the keyframes section's falls (FallTrialConfig.stand_after_s)
 
 
 @dataclass(frozen=True)
@@ -42,7 +45,7 @@ def get_up_after_push(sim: Simulation, seed: int, angle_rad: float, walking: boo
                       video=None) -> GetUpTrial:
     frames, engine, request = start_trial(sim, seed, walking)
     dt = sim.config.control_timestep_s
-    pushed_s, asked_s, requests, fell, stood_s = None, None, 0, False, None
+    pushed_s, asked_s, requests, fell, stood_s, lasted = None, None, 0, False, None, False
     while frames[0].time_s < before_s + limit_s:
         t = frames[0].time_s
         if pushed_s is None and t >= before_s:
@@ -63,14 +66,20 @@ def get_up_after_push(sim: Simulation, seed: int, angle_rad: float, walking: boo
                 truth = sim.truth().robots[0]
                 if truth.upright and not truth.body_on_ground:
                     stood_s = t + dt
-                    break
+                    request = MotionRequest(kind="stand", request_id=request.request_id + 1)
             if lying and (ended or t - asked_s > get_up_timeout_s):  # as field_player_guards.fallen_cause
                 requests, asked_s = requests + 1, t  # E8 -> T12 -> E8: ask again
                 request = MotionRequest(kind="get_up", request_id=request.request_id + 1)
+        if stood_s is not None:
+            if lying:  # up, then down again before it had stood STAY_UP_S (asked to get up above)
+                stood_s = None
+            elif t + dt - stood_s >= STAY_UP_S:
+                lasted = True
+                break
         if pushed_s is not None and not fell and t - pushed_s > 3.0:
             break  # it did not topple
-    took = (stood_s - pushed_s) if (stood_s is not None and pushed_s is not None) else math.inf
-    return GetUpTrial(seed, round(math.degrees(angle_rad), 1), walking, fell, stood_s is not None, requests, took)
+    took = (stood_s - pushed_s) if (lasted and stood_s is not None and pushed_s is not None) else math.inf
+    return GetUpTrial(seed, round(math.degrees(angle_rad), 1), walking, fell, lasted, requests, took)
 
 
 def bench_getups(seed: int, trials: int, log: Callable[[str], None] = lambda s: None, video_for=None) -> dict:
