@@ -204,6 +204,16 @@ def test_motion_request_ids_change_with_the_motion_and_get_up_falls_back_to_stan
     assert player._theirs(MotionRequest("get_up", request_id=3)).kind == "get_up"
 
 
+def test_a_get_up_that_ended_with_the_robot_still_lying_is_asked_for_again_with_a_new_id():
+    player = _player()
+    first = player._mine(MotionRequest("get_up"), gently=False)
+    player.status = MotionStatus(motion="get_up_back", done=False, fallen="fallen_back", request_id=first.request_id)
+    assert player._mine(MotionRequest("get_up"), gently=False).request_id == first.request_id  # getting up: go on
+    player.status = MotionStatus(motion="fallen", done=False, fallen="fallen_back", request_id=first.request_id)
+    again = player._mine(MotionRequest("get_up"), gently=False)
+    assert again.kind == "get_up" and again.request_id != first.request_id  # the next attempt
+
+
 @pytest.mark.parametrize("players", [1, 2, 3])
 def test_touch_line_spots_are_in_the_own_half_and_the_removal_spot_outside_the_field(players):
     field = TeamPlayer(TeamPlayerConfig(11, 1, 0)).field

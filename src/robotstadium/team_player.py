@@ -436,13 +436,17 @@ class TeamPlayer(Player):
     def _mine(self, request: MotionRequest, gently: bool = True) -> MotionRequest:
         """Ids for the layer's own requests: a new id whenever the motion changes (the engine starts
         a request only on a new id); a walk keeps its id while its velocities change (it steers);
-        a walk the engine reports finished is renewed. A stand stops the walk gently first."""
+        a walk the engine reports finished is renewed, and so is a get-up that has ended with the
+        robot still lying (the next attempt, as the automaton's E8 -> T12 -> E8). A stand stops the
+        walk gently first."""
         if gently:
             request = self._stop_gently(request)
         last = self._last_sent
         same = (self._last_was_mine and last is not None and last.kind == request.kind
                 and (request.kind == "walk" or last == replace(request, request_id=last.request_id)))
-        renew = request.kind == "walk" and self.status.request_id == self._my_id and self.status.done
+        answered = self.status.request_id == self._my_id
+        renew = answered and ((request.kind == "walk" and self.status.done)
+                              or (request.kind == "get_up" and self.status.motion == "fallen"))
         if not same or renew:
             self._my_id += 1
         request = replace(request, request_id=self._my_id)

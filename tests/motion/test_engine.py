@@ -85,6 +85,34 @@ def test_requests_during_a_fall_are_refused_and_never_run_later():
     assert status.refused is None and status.motion == "get_up_front"
 
 
+def test_a_get_up_asked_for_while_falling_starts_once_the_robot_lies():
+    engine = _engine()
+    engine.step(_frame(0.01), MotionRequest(kind="walk", vx_mps=0.1, request_id=1))
+    status = None
+    for k in range(5):  # tipping forward past the falling threshold, the get-up asked at once
+        _, status = engine.step(_frame(0.02 + 0.01 * k, pitch_rad=math.radians(50)),
+                                MotionRequest(kind="get_up", request_id=2))
+    assert status.fallen == "falling" and status.motion == "falling"
+    assert not status.done  # not "already up": it is not up
+    for k in range(60):  # lying on the front, the same request id repeated (as the team player does)
+        _, status = engine.step(_frame(0.1 + 0.01 * k, pitch_rad=math.radians(88), accel=(-9.81, 0, 0)),
+                                MotionRequest(kind="get_up", request_id=2))
+        if status.motion.startswith("get_up"):
+            break
+    assert status.fallen == "fallen_front" and status.motion == "get_up_front"
+
+
+def test_a_get_up_asked_for_while_falling_is_done_when_the_fall_is_caught():
+    engine = _engine()
+    for k in range(5):
+        _, status = engine.step(_frame(0.01 + 0.01 * k, pitch_rad=math.radians(50)),
+                                MotionRequest(kind="get_up", request_id=2))
+    assert status.motion == "falling"
+    for k in range(80):  # upright again without lying
+        _, status = engine.step(_frame(0.1 + 0.01 * k), MotionRequest(kind="get_up", request_id=2))
+    assert status.fallen == "upright" and status.done and not status.motion.startswith("get_up")
+
+
 def test_kick_while_walking_waits_for_the_walk_to_stop():
     engine = _engine()
     engine.step(_frame(0.01), MotionRequest(kind="walk", vx_mps=0.1, request_id=1))

@@ -96,6 +96,10 @@ class MotionEngine:
         self.refused: str | None = None
         self.clamped: tuple[str, ...] = ()
         self._pending: MotionRequest | None = None  # a kick waiting for the walk to stop
+        #: a get-up asked for while the robot was still falling: it starts once the robot lies (it
+        #: used to be answered "done, already up", and a caller that repeats its request id, as
+        #: the team player does, then left the robot lying until the referee removed it)
+        self._get_up_when_lying = False
         self._kick: KeyframePlayer | None = None
         self._walk_request: MotionRequest | None = None
         self._last_q: np.ndarray | None = None
@@ -168,8 +172,9 @@ class MotionEngine:
         kind = request.kind
         if kind == "get_up":
             if fallen in ("fallen_front", "fallen_back"):
-                self.get_up.start(frame, fallen)
-                self.motion = f"get_up_{fallen.removeprefix('fallen_')}"
+                self._start_get_up(frame, fallen)
+            elif fallen == "falling":
+                self._get_up_when_lying = True
             else:
                 self.done = True  # already up
         elif kind in ("walk", "walk_to", "turn"):
@@ -188,6 +193,10 @@ class MotionEngine:
                 self.walker.stop()
             elif not self.motion.startswith("kick"):
                 self._begin_stand(frame)
+
+    def _start_get_up(self, frame: SensorFrame, fallen: str) -> None:
+        self.get_up.start(frame, fallen)
+        self.motion = f"get_up_{fallen.removeprefix('fallen_')}"
 
     def _update_walk_request(self, request: MotionRequest) -> None:
         """The same `walk` request id with new velocities steers the running walk."""
@@ -212,7 +221,14 @@ class MotionEngine:
             # upright again without a get-up (a stumble caught, or the referee stood it up): stand
             self._begin_stand(frame)
         if request.request_id != self.request_id:
+            self._get_up_when_lying = False  # a new request replaces a waiting get-up
             self._accept(frame, request, fallen)
+        elif self._get_up_when_lying and fallen != "falling":
+            self._get_up_when_lying = False
+            if fallen == "upright":
+                self.done = True  # the fall was caught: already up
+            else:
+                self._start_get_up(frame, fallen)
         elif self.refused is None:
             self._update_walk_request(request)
         support = None
