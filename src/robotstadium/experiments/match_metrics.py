@@ -64,7 +64,8 @@ class FallCounter:
         self._tick += 1
         if self._tick % self.every_ticks:
             return  # a fall lasts far longer than 0.1 s: sampling keeps truth() off the hot path
-        robots = sim.truth().robots
+        truth = sim.truth()
+        robots, ball, touch = truth.robots, truth.ball, truth.ball_last_touch
         for r, robot in enumerate(robots):
             if robot.upright and not self.upright[r]:
                 self.up_since[r] = sim.time_s
@@ -78,7 +79,11 @@ class FallCounter:
                 self.by_cause[cause] = self.by_cause.get(cause, 0) + 1
                 self.falls.append({"t": round(sim.time_s, 2), "robot": r, "state": state, "penalised": r in referee.penalties,
                                    "x_m": round(robot.x_m, 2), "y_m": round(robot.y_m, 2), "nearest_robot_m": round(nearest, 2),
-                                   "cause": cause, "touched": [{"robot": o, "teammate": m, "s_ago": a} for o, m, a in touched]})
+                                   "cause": cause, "touched": [{"robot": o, "teammate": m, "s_ago": a} for o, m, a in touched],
+                                   # a fall with no robot near may be a step onto the ball
+                                   "ball_m": round(math.hypot(ball.x_m - robot.x_m, ball.y_m - robot.y_m), 2),
+                                   "ball_touched_s_ago": (round(sim.time_s - touch.time_s, 2)
+                                                          if touch is not None and touch.robot == r else None)})
             self.upright[r] = robot.upright
 
 
