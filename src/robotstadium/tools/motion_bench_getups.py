@@ -23,10 +23,12 @@ import numpy as np
 from robotstadium.behavior.field_player_config import DEFAULT_FIELD_PLAYER
 from robotstadium.representations import MotionRequest
 from robotstadium.stadium.simulation import Simulation, StadiumConfig
+from robotstadium.tools.motion_bench_falls import FallTrialConfig
 from robotstadium.tools.motion_bench_pushes import shove, start_trial
 
 PUSH_FORCE_N = 40.0  # the pushes section: 35 N toppled 7 of 8
-STAY_UP_S = 1.5  # as the keyframes section's falls (FallTrialConfig.stand_after_s)
+#: standing this long after the get-up to count, as for the keyframes section's falls
+STAY_UP_S = FallTrialConfig().stand_after_s
 
 
 @dataclass(frozen=True)
