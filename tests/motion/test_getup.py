@@ -149,6 +149,9 @@ def test_a_robot_shoved_sideways_lands_on_a_flank_and_stands_up_again(sim):
     trial = get_up_after_push(sim, 1, math.radians(-63.0), walking=False, limit_s=20.0)
     assert trial.fell and trial.stood_up, trial
     assert trial.requests == 1
+    # where the time went: each motion with when it began, the last the rise that stood
+    names, starts = [m for m, _ in trial.motions], [t for _, t in trial.motions]
+    assert names[-1] == "get_up_front" and starts == sorted(starts) and 0.0 < starts[0] < starts[-1] < trial.time_to_stand_s
 
 
 def test_a_rise_that_goes_over_its_head_is_given_up_for_the_careful_rise_at_once():
@@ -184,7 +187,10 @@ class _ScriptedEngine:
     toppled over at its end), and a get-up that lasts from `second_rise_s` on (None: never)."""
 
     def __init__(self, second_rise_s):
+        from types import SimpleNamespace
+
         self.second_rise_s = second_rise_s
+        self.get_up = SimpleNamespace(phase="get_up_front", attempts=1)  # what the bench's log reads
 
     def step(self, frame, request):
         from robotstadium.representations import ActuatorCommand, MotionStatus

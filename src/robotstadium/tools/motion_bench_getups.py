@@ -40,6 +40,8 @@ class GetUpTrial:
     stood_up: bool
     requests: int  # get_up requests the behavior's E8 would have sent
     time_to_stand_s: float  # from the shove to standing again (inf: not within the time limit)
+    #: each motion of the get-ups, with when it began (s after the shove): where the time went
+    motions: tuple[tuple[str, float], ...] = ()
 
 
 def get_up_after_push(sim: Simulation, seed: int, angle_rad: float, walking: bool, before_s: float = 2.0,
@@ -48,12 +50,20 @@ def get_up_after_push(sim: Simulation, seed: int, angle_rad: float, walking: boo
     frames, engine, request = start_trial(sim, seed, walking)
     dt = sim.config.control_timestep_s
     pushed_s, asked_s, requests, fell, stood_s, lasted = None, None, 0, False, None, False
+    motions: list[tuple[str, float]] = []
+    attempts = 0
     while frames[0].time_s < before_s + limit_s:
         t = frames[0].time_s
         if pushed_s is None and t >= before_s:
             shove(sim, PUSH_FORCE_N, angle_rad)
             pushed_s = t
         command, status = engine.step(frames[0], request)
+        if pushed_s is not None and status.motion.startswith("get_up"):
+            phase = engine.get_up.phase
+            if phase not in ("settling", "done", "failed") and (not motions or motions[-1][0] != phase
+                                                                or engine.get_up.attempts != attempts):
+                motions.append((phase, round(t - pushed_s, 2)))
+            attempts = engine.get_up.attempts
         frames = sim.step([command])
         if video is not None:
             video.capture(sim)
@@ -81,7 +91,7 @@ def get_up_after_push(sim: Simulation, seed: int, angle_rad: float, walking: boo
         if pushed_s is not None and not fell and t - pushed_s > 3.0:
             break  # it did not topple
     took = (stood_s - pushed_s) if (lasted and stood_s is not None and pushed_s is not None) else math.inf
-    return GetUpTrial(seed, round(math.degrees(angle_rad), 1), walking, fell, lasted, requests, took)
+    return GetUpTrial(seed, round(math.degrees(angle_rad), 1), walking, fell, lasted, requests, took, tuple(motions))
 
 
 def bench_getups(seed: int, trials: int, log: Callable[[str], None] = lambda s: None, video_for=None) -> dict:
@@ -98,7 +108,8 @@ def bench_getups(seed: int, trials: int, log: Callable[[str], None] = lambda s: 
         results.append(trial)
         log(f"get-up #{k}: shove at {trial.angle_deg:.0f} deg ({'walking' if trial.walking else 'standing'}): "
             + (f"stood after {trial.time_to_stand_s:.1f} s, {trial.requests} request(s)" if trial.stood_up
-               else ("did not fall" if not trial.fell else "still down after the time limit")))
+               else ("did not fall" if not trial.fell else "still down after the time limit"))
+            + "".join(f"; {name} at {at_s:.2f} s" for name, at_s in trial.motions))
     fallen = [t for t in results if t.fell]
     times = sorted(t.time_to_stand_s for t in fallen)
     return {
