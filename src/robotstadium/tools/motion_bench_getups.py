@@ -59,10 +59,9 @@ def get_up_after_push(sim: Simulation, seed: int, angle_rad: float, walking: boo
             pushed_s = t
         command, status = engine.step(frames[0], request)
         if pushed_s is not None and status.motion.startswith("get_up"):
-            phase = engine.get_up.phase
-            if phase not in ("settling", "done", "failed") and (not motions or motions[-1][0] != phase
-                                                                or engine.get_up.attempts != attempts):
-                motions.append((phase, round(t - pushed_s, 2)))
+            # every motion a get-up plays counts one attempt (a new get-up starts again from 0)
+            if engine.get_up.attempts not in (0, attempts):
+                motions.append((engine.get_up.phase, round(t - pushed_s, 2)))
             attempts = engine.get_up.attempts
         frames = sim.step([command])
         if video is not None:
