@@ -112,8 +112,11 @@ def evaluate(episodes: int, jobs: int, seed: int, disturb: str, out_dir: Path, r
 
             (backend or LocalBackend(jobs)).run(todo, done)
     finally:  # an interrupted part counts too: the resumed evaluation reports all parts' time
-        store.record_wall_time(time.perf_counter() - wall0)
-    wall = store.earlier_wall_time_s() + time.perf_counter() - wall0
+        part_wall_s = time.perf_counter() - wall0
+        store.record_wall_time(part_wall_s)
+    # The time reported is the time recorded, so a resumed evaluation never reports less than
+    # its first part did (measuring again after the commit could round the other way).
+    wall = store.earlier_wall_time_s() + part_wall_s
     return aggregate([results[e] for e in sorted(results) if e < episodes], wall) | {"parts": store.part + 1}
 
 
