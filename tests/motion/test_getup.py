@@ -138,11 +138,16 @@ def test_a_roll_that_leaves_the_robot_on_its_back_is_tried_over_the_other_should
         t = _play(get_up, t, 0.1, "fallen_back", -1.5)
     second = get_up._player.motion
     assert get_up.motion_name == "roll_over_back" and get_up.attempts == 2
-    assert second.name.endswith("_mirrored") and not first.name.endswith("_mirrored")
-    # mirrored: the right arm does what the left did
+    assert second.name == "roll_over_back_sure_mirrored" and first.name == "roll_over_back"
+    # mirrored: the right arm does what the left did in the surer roll
     left, right = nao.JOINT_INDEX["LShoulderRoll"], nao.JOINT_INDEX["RShoulderRoll"]
+    sure = load_motion("roll_over_back_sure")
     assert first.keyframes[0].angles_rad[right] == pytest.approx(math.radians(-76.0))
-    assert second.keyframes[0].angles_rad[left] == pytest.approx(math.radians(76.0))
+    assert second.keyframes[0].angles_rad[left] == pytest.approx(-sure.keyframes[0].angles_rad[right])
+    assert sure.duration_s > first.duration_s  # slower: the first roll stays the quick one
+    while get_up.attempts == 2 and t < 20.0:  # still on the back: the third roll, the first shoulder again
+        t = _play(get_up, t, 0.1, "fallen_back", -1.5)
+    assert get_up._player.motion.name == "roll_over_back_sure"
 
 
 def test_a_robot_shoved_sideways_lands_on_a_flank_and_stands_up_again(sim):

@@ -1,7 +1,8 @@
 """Standing up after a fall (SPEC section 6, paper section V.A.3), from keyframed data files.
 
 Lying face down, the robot plays `get_up_front.json`: it gets up over its feet, the way a Nao
-does. Lying on the back it first rolls onto its front (`roll_over_back.json`), because in this
+does. Lying on the back it first rolls onto its front (`roll_over_back.json`; after a roll that failed,
+the slower, surer `roll_over_back_sure.json`), because in this
 model the get-up from the back does not stand: with the hip pitch stopping at -88 deg and the
 ankle at -68 deg, a robot sitting on its pelvis cannot bring its centre of mass over its feet,
 while from the front the folded, splayed legs lift the pelvis onto the feet (see the motion
@@ -46,6 +47,11 @@ class GetUpConfig:
     #: (the same poses, slower): the quick rise failed three times in a row from the test's front
     #: fall, where the careful one stands at its first try
     careful_after_rises: int = 1
+    #: the roll played once a roll has failed in the same get-up ("" for roll_over_back again):
+    #: the same roll tuned for surety, 0.5 s slower. From 96 shoves of the getups bench (seeds
+    #: 0-3) it left the median as it was and cut the 90th percentile from 10.2-26.5 s to
+    #: 9.4-16.4 s; as the first roll too it raised the median from 6.7 to 7.2 s.
+    later_roll: str = "roll_over_back_sure"
     time_scale: float = 1.0  # every keyframe of a rise (not of a roll) takes this times its time
     settle_s: float = 0.1  # lie still this long before starting (the bounce after the impact)
     upright_wait_s: float = 0.6  # after the motion, time for the detector to confirm "upright"
@@ -142,9 +148,10 @@ class GetUp:
         motion = _motion(self.motion_name)
         if self.motion_name == "roll_over_back":
             # A roll that left the robot on its back again is tried the other way round next:
-            # over one shoulder it may be blocked by how the robot lies, over the other not.
-            if self._rolls_begun % 2 == 1:
-                motion = _mirrored(self.motion_name)
+            # over one shoulder it may be blocked by how the robot lies, over the other not; and
+            # from then on with the surer, slower roll.
+            name = self.config.later_roll if self._rolls_begun >= 1 and self.config.later_roll else self.motion_name
+            motion = _mirrored(name) if self._rolls_begun % 2 == 1 else _motion(name)
             self._rolls_begun += 1
         if self.motion_name == "get_up_front":
             if self._rises_begun >= self.config.careful_after_rises:
