@@ -147,7 +147,7 @@ def test_a_roll_that_leaves_the_robot_on_its_back_is_tried_over_the_other_should
     assert sure.duration_s > first.duration_s  # slower: the first roll stays the quick one
     while get_up.attempts == 2 and t < 20.0:  # still on the back: the third roll, the first shoulder again
         t = _play(get_up, t, 0.1, "fallen_back", -1.5)
-    assert get_up._player.motion.name == "roll_over_back_sure"
+    assert get_up._player.motion.name == get_up.playing == "roll_over_back_sure"
 
 
 def test_a_robot_shoved_sideways_lands_on_a_flank_and_stands_up_again(sim):
@@ -195,7 +195,7 @@ class _ScriptedEngine:
         from types import SimpleNamespace
 
         self.second_rise_s = second_rise_s
-        self.get_up = SimpleNamespace(phase="get_up_front", attempts=1)  # what the bench's log reads
+        self.get_up = SimpleNamespace(phase="get_up_front", playing="get_up_front", attempts=1)  # what the bench's log reads
 
     def step(self, frame, request):
         from robotstadium.representations import ActuatorCommand, MotionStatus

@@ -130,6 +130,12 @@ class GetUp:
             return "done" if self.succeeded else "failed"
         return self.motion_name or "settling"
 
+    @property
+    def playing(self) -> str:
+        """The motion being played as it is played (`roll_over_back_sure_mirrored`,
+        `get_up_front_careful`), or the phase when none is."""
+        return self._player.motion.name if self._player is not None and not self.finished else self.phase
+
     def _begin(self, frame: SensorFrame, fall_state: FallState) -> None:
         up = up_vector(frame.inertial_roll_rad, frame.inertial_pitch_rad)
         on_flank = abs(up[1]) > self.config.flank_up_y

@@ -61,7 +61,7 @@ def get_up_after_push(sim: Simulation, seed: int, angle_rad: float, walking: boo
         if pushed_s is not None and status.motion.startswith("get_up"):
             # every motion a get-up plays counts one attempt (a new get-up starts again from 0)
             if engine.get_up.attempts not in (0, attempts):
-                motions.append((engine.get_up.phase, round(t - pushed_s, 2)))
+                motions.append((engine.get_up.playing, round(t - pushed_s, 2)))
             attempts = engine.get_up.attempts
         frames = sim.step([command])
         if video is not None:
