@@ -119,3 +119,27 @@ def test_an_odometry_restart_is_not_a_walk():
     assert pose.x_m == pytest.approx(1.0, abs=0.05) and pose.y_m == pytest.approx(-0.5, abs=0.05)
     pose = locator.update(Odometry(0.1, 0.0, 0.0))  # and a real step after it counts
     assert pose.x_m == pytest.approx(1.0 + 0.1 * math.cos(0.5), abs=0.03)
+
+
+def test_particles_injected_far_off_the_field_are_brought_back_onto_the_carpet():
+    # a post seen near the horizon by a robot tipping over has a distance of kilometres: the
+    # particles drawn at it must not leave the carpet (their cluster grid once asked for 26 GiB)
+    locator = SelfLocator(seed=3, initial_pose=RobotPose(1.0, 1.0, 1.0, 0.05, 0.05, True))
+    far = np.tile([3.0e6, -2.0e6, 0.5], (len(locator.particles), 1))
+    locator._injection = lambda k, frames: far[:k].copy()
+    locator._w_slow, locator._w_fast = 1.0, 1e-3  # the fit has collapsed: inject
+    locator._after_measurements(1e-3, ())
+    assert locator.injected_total > 0
+    hx, hy = locator.field.carpet_length_m / 2, locator.field.carpet_width_m / 2
+    assert np.all(np.abs(locator.particles[:, 0]) <= hx) and np.all(np.abs(locator.particles[:, 1]) <= hy)
+    assert locator._estimate(recluster=True).x_m <= hx
+
+
+def test_the_cluster_of_a_cloud_spread_over_kilometres_is_found_without_a_huge_grid():
+    from robotstadium.localization import particle_models as pm
+
+    rng = np.random.default_rng(0)
+    cloud = np.column_stack([rng.normal(1.0, 0.05, 200), rng.normal(-0.5, 0.05, 200), rng.normal(0.3, 0.02, 200)])
+    cloud[:3, :2] = [[5.0e8, -4.0e8], [-7.0e8, 9.0e8], [1.0e9, 1.0e9]]  # a few wild ones
+    x, y, th, *_ = pm.cluster_estimate(cloud, np.full(200, 1 / 200), 0.5, 0.5)
+    assert x == pytest.approx(1.0, abs=0.05) and y == pytest.approx(-0.5, abs=0.05) and th == pytest.approx(0.3, abs=0.05)

@@ -111,14 +111,13 @@ def cluster_estimate(particles: np.ndarray, weights: np.ndarray, radius_m: float
 
     A plain mean of a two-mode cloud lands between the modes, a point no particle holds; the
     cluster around the heaviest cell of a coarse grid is the pose a player can act on. The grid
-    keeps this O(n): a histogram by bincount, then one pass for the particles near its peak.
+    keeps this O(n log n): a histogram over the occupied cells only (however far the particles
+    spread, it holds at most one bin per particle), then one pass for the particles near its peak.
     """
-    ix = np.floor(particles[:, 0] / cell_m).astype(np.int64)
-    iy = np.floor(particles[:, 1] / cell_m).astype(np.int64)
-    ix -= ix.min()
-    iy -= iy.min()
-    cell = ix * (int(iy.max()) + 1) + iy
-    peak = int(np.argmax(np.bincount(cell, weights=weights)))
+    # cell indices within +-2^30 (a field's cells number a few dozen), so that one int64 holds both
+    ix, iy = (np.clip(np.floor(particles[:, k] / cell_m), -2**30, 2**30).astype(np.int64) for k in (0, 1))
+    occupied, cell = np.unique(ix * 2**31 + iy, return_inverse=True)
+    peak = int(np.argmax(np.bincount(cell, weights=weights, minlength=len(occupied))))
     seed = np.flatnonzero(cell == peak)
     x, y, th = cluster_moments(particles, weights, seed)[:3]
     dx, dy = particles[:, 0] - x, particles[:, 1] - y

@@ -275,6 +275,10 @@ class SelfLocator:
             if fresh is not None:
                 self.particles[self._rng.choice(n, k, replace=False)] = fresh
                 self.injected_total += k
+                # a landmark seen near the horizon (a robot tipping over backwards) has a distance
+                # of kilometres, and the ring drawn at it put particles there: the cluster grid over
+                # them asked for 26 GiB in a match and the player died
+                self._keep_on_carpet()
 
     def _injection(self, k: int, frames: tuple[Percepts, ...]) -> np.ndarray | None:
         """k poses drawn from what the landmarks say right now (None: they say nothing)."""
