@@ -202,7 +202,10 @@ def motion_to_dict(motion: KeyframeMotion, description: str) -> dict:
     for k in motion.keyframes:
         entry: dict = {"name": k.name, "duration_s": round(k.duration_s, 3)}
         if previous_stiffness is None or not np.array_equal(k.stiffness, previous_stiffness):
-            entry["stiffness_joints"] = {n: round(float(s), 3) for n, s in zip(nao.JOINT_NAMES, k.stiffness)}
+            if np.all(k.stiffness == k.stiffness[0]):  # one value for every joint, as the files write it
+                entry["stiffness"] = round(float(k.stiffness[0]), 3)
+            else:
+                entry["stiffness_joints"] = {n: round(float(s), 3) for n, s in zip(nao.JOINT_NAMES, k.stiffness)}
         entry["joints_deg"] = {n: _degrees_inside(j, float(a)) for j, (n, a) in enumerate(zip(nao.JOINT_NAMES, k.angles_rad))
                                if abs(a - previous[j]) > 1e-6}
         if k.interpolation != "min_jerk":
