@@ -151,7 +151,7 @@ def test_a_roll_that_leaves_the_robot_on_its_back_is_tried_over_the_other_should
 
 
 def test_a_robot_shoved_sideways_lands_on_a_flank_and_stands_up_again(sim):
-    trial = get_up_after_push(sim, 1, math.radians(-63.0), walking=False, limit_s=20.0)
+    trial = get_up_after_push(sim, 5, math.radians(-98.0), walking=False, limit_s=20.0)
     assert trial.fell and trial.stood_up, trial
     assert trial.requests == 1
     # where the time went: each motion with when it began, the last the rise that stood

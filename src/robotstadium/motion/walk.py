@@ -50,7 +50,13 @@ class WalkConfig:
     # the first double support: the CoM moves onto the first support (0.25 s walked 0.248 m/s
     # over 2 m with the 0.10 s settle below; 0.20 and 0.05 walked 0.252, 0 falls in 20)
     start_shift_s: float = 0.20
-    recovery_shift_s: float = 0.08  # the same for a recovery step out of a shoved stance
+    # A recovery step out of a shoved stance: its first double support, then each of its steps.
+    # Quick, because the capture point runs away at exp(t * 6.1/s) once it has left the soles:
+    # standing 2.5 N*s shoves (40 seeded directions, seeds 0-4) stood 165 of 200 times with
+    # 0.08 s and 0.28 s, 188 with 0.04 s and 0.20 s (0.05/0.20: 185, 0.05/0.19: 111 of 120 on
+    # seeds 0-2, 0.05/0.21: 110; 0.05 or 0.20 alone: 29 and 28 of 40 on seed 0, side shoves fell).
+    recovery_shift_s: float = 0.04
+    recovery_step_duration_s: float = 0.20
     torso_height_m: float = 0.305  # below the stand's 0.326 m so that long steps stay reachable
     torso_pitch_rad: float = math.radians(3.0)
     settle_s: float = 0.05  # after the terminal shift, before the walk reports done
@@ -270,7 +276,7 @@ class WalkGenerator:
             land = fs.landing(support, swing, size, cfg.limits)
             # Timed by what is asked, not by what this foot may do: a sideways walk's closing step
             # (no side motion of its own) takes as long as the opening one.
-            duration = cfg.step_duration_s if self._recovering else cfg.step_time_s(wanted)
+            duration = cfg.recovery_step_duration_s if self._recovering else cfg.step_time_s(wanted)
             ds, ss = duration * cfg.double_support_ratio, duration * (1.0 - cfg.double_support_ratio)
             if size.is_zero and self._goal_reached(swing, support, walk_target):
                 parallel = land.relative_to(feet[swing])
