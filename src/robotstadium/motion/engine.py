@@ -128,6 +128,8 @@ class MotionEngine:
     def _start_walk(self, frame: SensorFrame, request: MotionRequest) -> None:
         if not self.walker.active:
             self.walker.start(frame.joint_angles_rad, self.odometry.pose)
+        else:
+            self.walker.end_recovery()
         self.motion = "walk"
         self._walk_request = request
         if request.kind == "walk":

@@ -147,7 +147,8 @@ class WalkGenerator:
         cfg = self.config
         self._hold_s = 0.0 if hurry else cfg.start_hold_s
         self._shift_s = cfg.recovery_shift_s if hurry else cfg.start_shift_s
-        self._recovering = hurry  # a recovery's steps are quick whatever their size
+        self._recovering = hurry  # a recovery's steps are quick and may be long, whatever is asked
+        self._recovery_until = 0  # the steps before this one (by steps_taken) are recovery steps
         soles, com_t = self.kin.soles_and_com(measured_q)
         left_t, right_t = _ground_pose(soles["left"]), _ground_pose(soles["right"])
         mid = fs.interpolate_pose(left_t, right_t, 0.5)  # the walk frame, seen from the torso
@@ -198,6 +199,13 @@ class WalkGenerator:
         self.target_odo = target_in_odometry
         self._serial += 1
         self._replan_current()
+
+    def end_recovery(self) -> None:
+        """A request takes over a recovery step: that step ends as planned, the steps after it are
+        the walk's own (they used to stay recovery steps, quick and long, for the whole walk)."""
+        if self._recovering:
+            self._recovering = False
+            self._recovery_until = max(self._recovery_until, self.steps_taken + 1)
 
     def stop(self) -> None:
         self.stop_requested = True
@@ -270,13 +278,14 @@ class WalkGenerator:
         for i in range(index0, index0 + count):
             support = feet[fs.other_side(swing)]
             wanted = self._wanted(i, swing, support, walk_target)
-            limits = cfg.recovery_limits if self._recovering else cfg.limits
+            quick = self._recovering or self.steps_taken + i < self._recovery_until
+            limits = cfg.recovery_limits if quick else cfg.limits
             size, _ = fs.limit_step(wanted, swing, limits, previous_sx)
             previous_sx = size.sx_m
             land = fs.landing(support, swing, size, cfg.limits)
             # Timed by what is asked, not by what this foot may do: a sideways walk's closing step
             # (no side motion of its own) takes as long as the opening one.
-            duration = cfg.recovery_step_duration_s if self._recovering else cfg.step_time_s(wanted)
+            duration = cfg.recovery_step_duration_s if quick else cfg.step_time_s(wanted)
             ds, ss = duration * cfg.double_support_ratio, duration * (1.0 - cfg.double_support_ratio)
             if size.is_zero and self._goal_reached(swing, support, walk_target):
                 parallel = land.relative_to(feet[swing])
