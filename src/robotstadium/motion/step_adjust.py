@@ -27,15 +27,18 @@ GRAVITY_MPS2 = 9.81
 
 @dataclass(frozen=True)
 class StepAdjustConfig:
-    # Off by default, because play says so. On (with the kinematic estimate, the narrow sideways
-    # band and long steps only, as below) motion-bench push_survival (2.0 N*s on a robot walking
-    # straight at full speed, 40 seeded directions) stood 32/40 at the bench's fixed moment and
-    # 27/40 at a random moment, against 23/40 and 19/40 off; standing 2.5 N*s 34/40 either way;
-    # 20 undisturbed eval episodes 2 falls (20/20 goals). But 20 episodes with the paper's
-    # disturbance fell 22 times against 7 off (the same goals; 9 of them in one episode). The
-    # inertial estimate with the same bands stood 34/40 and 29/40 but moved 124 landings in 20
-    # undisturbed 20 s walks of random (vx, vy, omega) where the kinematic one moved 3.
-    enabled: bool = False
+    # On (with the kinematic estimate, the narrow sideways band and long steps only, as below)
+    # motion-bench push_survival (2.0 N*s on a robot walking straight at full speed, 40 seeded
+    # directions) stood 32/40 at the bench's fixed moment and 27/40 at a random moment, against
+    # 23/40 and 19/40 off. It was off for a while, because 20 episodes with the paper's
+    # disturbance fell 22 times against 7 off: a walk asked for during a standing recovery step
+    # went on as recovery steps, every landing moved by the inertial estimate. With that mended
+    # (WalkGenerator.end_recovery), eval --disturb paper: seed 1, 20 episodes, 12 falls on against
+    # 14 off; seed 2, 40 episodes, 0.625 falls an episode against 0.85 (median 32.9 s against
+    # 33.6 s); undisturbed, seed 1, 40 episodes: 0.075 against 0.05, 26.3 s against 25.8 s.
+    # The inertial estimate with the same bands stood 34/40 and 29/40 but moved 124 landings in
+    # 20 undisturbed 20 s walks of random (vx, vy, omega) where the kinematic one moved 3.
+    enabled: bool = True
     # Landing shift per metre of capture-point error. Walking at 0.32 m/s, 2.0 N*s shoves from 40
     # seeded directions: 25 of 40 stood without any shift, 30 at gain 1, 31 at 1.5, 30 at 2. Two
     # other reactions measured worse and are not here: landing at once when the body falls over
