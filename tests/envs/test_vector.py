@@ -1,13 +1,16 @@
-"""async_vector_env: gymnasium's AsyncVectorEnv, each worker kept on one core when asked."""
+"""async_vector_env: gymnasium's AsyncVectorEnv, its workers polling before they sleep, each kept on one core when asked."""
 
 from __future__ import annotations
 
+import multiprocessing
 import os
+import threading
 
 import numpy as np
 import pytest
 
-from robotstadium.envs.vector import async_vector_env, pinned_factories, usable_cpus
+from robotstadium.envs.vector import (DEFAULT_POLL_S, PollingWorker, _PollingPipe, async_vector_env, pinned_factories,
+                                      usable_cpus)
 
 
 def test_workers_take_the_usable_cores_in_turn_or_none_unpinned():
@@ -44,3 +47,37 @@ def test_the_main_process_keeps_its_cores_when_the_vectoriser_makes_its_dummy_en
     assert made == {}
     if before is not None:
         assert os.sched_getaffinity(0) == before
+
+
+@pytest.mark.parametrize("bad", [-0.001, 1.0, float("nan"), "5ms", None])
+def test_a_bad_polling_time_names_itself(bad):
+    with pytest.raises(ValueError, match="poll_s"):
+        async_vector_env(2, poll_s=bad)
+
+
+def test_the_workers_poll_by_default_and_poll_s_0_is_gymnasiums_own_worker():
+    polling, plain = async_vector_env(1, time_limit_s=5.0), async_vector_env(1, poll_s=0, time_limit_s=5.0)
+    try:
+        assert isinstance(polling.worker, PollingWorker) and polling.worker.poll_s == DEFAULT_POLL_S
+        assert plain.worker is None
+        for envs in (polling, plain):
+            envs.reset(seed=2)
+        action = polling.action_space.sample()
+        a, b = polling.step(action)[0], plain.step(action)[0]
+        assert all(np.array_equal(a[k], b[k]) for k in a)  # the same environment either way
+    finally:
+        polling.close()
+        plain.close()
+
+
+def test_a_polling_pipe_gives_what_was_sent_whether_it_came_in_time_or_after_the_poll():
+    ours, theirs = multiprocessing.Pipe()
+    pipe = _PollingPipe(ours, poll_s=0.01)
+    theirs.send("now")
+    assert pipe.recv() == "now"
+    timer = threading.Timer(0.05, theirs.send, args=("later",))  # after the poll: recv blocks
+    timer.start()
+    assert pipe.recv() == "later"
+    pipe.send("back")  # everything else is the connection's own
+    assert theirs.recv() == "back" and pipe.fileno() == ours.fileno()
+    timer.join()

@@ -1,12 +1,14 @@
 """What two environments at once give against one: gymnasium's AsyncVectorEnv, and the machine's ceiling.
 
-Rounds of three measurements each, alternately (the load of a shared machine drifts within
+Rounds of measurements, alternately (the load of a shared machine drifts within
 minutes, and the median of the rounds' ratios is fairer than one long pair):
 - single: one environment stepped in this process;
 - vector: gymnasium's AsyncVectorEnv (defaults: shared memory, copied observations, autoreset)
-  with 2 environments, one worker process each, one vector step per batch of 2 actions;
-  `vector_speedup_2_pinned` the same with each worker kept on its own core (`envs.vector`,
-  `pin_workers=True`), stepped in the same rounds;
+  with 2 environments, one worker process each, one vector step per batch of 2 actions, as
+  `envs.async_vector_env` makes it: each worker polls its pipe for up to 5 ms before it sleeps
+  (`envs.vector`); `vector_speedup_2_gymnasium_worker` the same with gymnasium's own worker, and
+  `vector_speedup_2_pinned` with each worker kept on its own core (`pin_workers=True`), stepped
+  in the same rounds;
 - independent: the same two worker processes each stepping its own environment through the
   round's actions by itself (one `call`, no message per step): what two processes at once give on
   this machine without any vectoriser, the ceiling of `vector_speedup_2`.
@@ -67,19 +69,21 @@ class _NoOpSoccerEnv(gym.Env):
         return {k: np.copy(v) for k, v in self._obs.items()}, 0.0, False, False, {}
 
 
-def _vector(make, pin_workers: bool):
+def _vector(make, pin_workers: bool, poll_s: float | None = None):
     from gymnasium.vector import AsyncVectorEnv
 
-    from robotstadium.envs.vector import pinned_factories
+    from robotstadium.envs.vector import DEFAULT_POLL_S, pinned_factories, polling_worker
 
-    return AsyncVectorEnv(pinned_factories([make, make], pin_workers), context="spawn")
+    worker = polling_worker(DEFAULT_POLL_S if poll_s is None else poll_s)
+    return AsyncVectorEnv(pinned_factories([make, make], pin_workers), context="spawn", worker=worker)
 
 
-def vector_overhead_ms(steps: int, seed: int, rounds: int = 3, pin_workers: bool = False) -> float:
+def vector_overhead_ms(steps: int, seed: int, rounds: int = 3, pin_workers: bool = False,
+                       poll_s: float | None = None) -> float:
     """Median over rounds of the wall ms per vector step of AsyncVectorEnv over two no-op envs."""
     from robotstadium.envs.bench import walking_actions
 
-    envs = _vector(_NoOpSoccerEnv, pin_workers)
+    envs = _vector(_NoOpSoccerEnv, pin_workers, poll_s)
     batch = [{k: np.stack([a[k]] * 2) for k in a} for a in walking_actions(seed, steps)]
     walls = []
     try:
@@ -124,14 +128,14 @@ def vector_speedup(steps: int, seed: int, rounds: int = 5) -> dict:
 
     single = bench_env()
     single.reset(seed=seed)
-    envs, pinned = _vector(bench_env, False), _vector(bench_env, True)
+    envs, pinned, plain = _vector(bench_env, False), _vector(bench_env, True), _vector(bench_env, False, poll_s=0)
     actions = walking_actions(seed, steps * rounds + 1)
     batch = [{k: np.stack([a[k]] * 2) for k in a} for a in actions]
     got: dict[str, list[float]] = {k: [] for k in ("vector", "independent", "vector_cpu", "independent_cpu",
                                                    "rate", "ms_single", "ms_workers", "ms_main", "ms_independent",
-                                                   "vector_over_independent", "pinned")}
+                                                   "vector_over_independent", "pinned", "plain")}
     try:
-        for vector in (envs, pinned):
+        for vector in (envs, pinned, plain):
             vector.reset(seed=seed)
             vector.step(batch[0])  # the first step pays for compiled kernels and the camera's context
         single.step(actions[0])
@@ -139,15 +143,20 @@ def vector_speedup(steps: int, seed: int, rounds: int = 5) -> dict:
         for k in range(rounds):
             chunk = slice(1 + k * steps, 1 + (k + 1) * steps)
             wall_single, cpu_single = single.play(actions[chunk], seed)
-            t0, cpu0, workers0 = time.perf_counter(), time.process_time(), processes_cpu_s(workers)
-            for action in batch[chunk]:
-                envs.step(action)
-            wall_vector, cpu_main = time.perf_counter() - t0, time.process_time() - cpu0
-            workers1 = processes_cpu_s(workers)
-            t0 = time.perf_counter()
-            for action in batch[chunk]:
-                pinned.step(action)
-            got["pinned"].append(2 * wall_single / (time.perf_counter() - t0))
+            # the three vectors in a rotating order: the host's speed drifts within a round
+            for name in ("vector", "pinned", "plain", "vector", "pinned")[k % 3:k % 3 + 3]:
+                if name == "vector":
+                    t0, cpu0, workers0 = time.perf_counter(), time.process_time(), processes_cpu_s(workers)
+                    for action in batch[chunk]:
+                        envs.step(action)
+                    wall_vector, cpu_main = time.perf_counter() - t0, time.process_time() - cpu0
+                    workers1 = processes_cpu_s(workers)
+                    continue
+                other = pinned if name == "pinned" else plain
+                t0 = time.perf_counter()
+                for action in batch[chunk]:
+                    other.step(action)
+                got[name].append(2 * wall_single / (time.perf_counter() - t0))
             played = envs.call("play", actions[chunk], seed)
             wall_independent = max(wall for wall, _ in played)
             cpu_independent = sum(cpu for _, cpu in played)
@@ -166,12 +175,15 @@ def vector_speedup(steps: int, seed: int, rounds: int = 5) -> dict:
     finally:
         envs.close()
         pinned.close()
+        plain.close()
         single.close()
     complete = len(got["vector_cpu"]) == rounds
     return {"vector_2_steps_per_s": _median(got["rate"], 2),
             "vector_speedup_2": _median(got["vector"], 3),
             "vector_speedup_2_rounds": [round(r, 3) for r in got["vector"]],
             "vector_speedup_2_pinned": _median(got["pinned"], 3),
+            "vector_speedup_2_gymnasium_worker": _median(got["plain"], 3),
+            "vector_speedup_2_gymnasium_worker_rounds": [round(r, 3) for r in got["plain"]],
             "vector_speedup_2_cpu": _median(got["vector_cpu"], 3) if complete else None,
             "independent_speedup_2": _median(got["independent"], 3),
             "independent_speedup_2_rounds": [round(r, 3) for r in got["independent"]],
@@ -180,6 +192,7 @@ def vector_speedup(steps: int, seed: int, rounds: int = 5) -> dict:
             "vector_steps_per_round": steps,
             "vector_overhead_ms_per_step": vector_overhead_ms(1000, seed),
             "vector_overhead_ms_per_step_pinned": vector_overhead_ms(1000, seed, pin_workers=True),
+            "vector_overhead_ms_per_step_gymnasium_worker": vector_overhead_ms(1000, seed, poll_s=0),
             "cpu_ms_per_env_step_single": _median(got["ms_single"], 3),
             "cpu_ms_per_env_step_independent": _median(got["ms_independent"], 3),
             "cpu_ms_per_env_step_vector_workers": _median(got["ms_workers"], 3) if complete else None,
