@@ -2,7 +2,10 @@
 
 Rounds of measurements, alternately (the load of a shared machine drifts within
 minutes, and the median of the rounds' ratios is fairer than one long pair):
-- single: one environment stepped in this process;
+- single: one environment stepping by itself in a spawned process of its own, as the workers do
+  (stepped in this process, which holds the vectors, it had used more CPU a step than each of two
+  independent workers at once: independent_speedup_2 came out above 2), before and after each
+  round's vectors, the mean of the two;
 - vector: gymnasium's AsyncVectorEnv (defaults: shared memory, copied observations, autoreset)
   with 2 environments, one worker process each, one vector step per batch of 2 actions, as
   `envs.async_vector_env` makes it: each worker polls its pipe for up to 5 ms before it sleeps
@@ -35,6 +38,7 @@ import time
 
 import gymnasium as gym
 import numpy as np
+from gymnasium.vector import AsyncVectorEnv
 
 
 class _BenchEnv(gym.Wrapper):
@@ -70,8 +74,6 @@ class _NoOpSoccerEnv(gym.Env):
 
 
 def _vector(make, pin_workers: bool, poll_s: float | None = None):
-    from gymnasium.vector import AsyncVectorEnv
-
     from robotstadium.envs.vector import DEFAULT_POLL_S, pinned_factories, polling_worker
 
     worker = polling_worker(DEFAULT_POLL_S if poll_s is None else poll_s)
@@ -126,7 +128,7 @@ def vector_speedup(steps: int, seed: int, rounds: int = 5) -> dict:
     """`rounds` rounds of `steps` environment steps for each of single, vector and independent."""
     from robotstadium.envs.bench import walking_actions
 
-    single = bench_env()
+    single = AsyncVectorEnv([bench_env], context="spawn")  # only its `play` calls: one message a round
     single.reset(seed=seed)
     envs, pinned, plain = _vector(bench_env, False), _vector(bench_env, True), _vector(bench_env, False, poll_s=0)
     actions = walking_actions(seed, steps * rounds + 1)
@@ -138,11 +140,12 @@ def vector_speedup(steps: int, seed: int, rounds: int = 5) -> dict:
         for vector in (envs, pinned, plain):
             vector.reset(seed=seed)
             vector.step(batch[0])  # the first step pays for compiled kernels and the camera's context
-        single.step(actions[0])
+        single.call("play", actions[:1], seed)
         workers = [p.pid for p in envs.processes]
         for k in range(rounds):
             chunk = slice(1 + k * steps, 1 + (k + 1) * steps)
-            wall_single, cpu_single = single.play(actions[chunk], seed)
+            (wall_single, cpu_single), = single.call("play", actions[chunk], seed)
+            walls: dict[str, float] = {}
             # the three vectors in a rotating order: the host's speed drifts within a round
             for name in ("vector", "pinned", "plain", "vector", "pinned")[k % 3:k % 3 + 3]:
                 if name == "vector":
@@ -156,8 +159,12 @@ def vector_speedup(steps: int, seed: int, rounds: int = 5) -> dict:
                 t0 = time.perf_counter()
                 for action in batch[chunk]:
                     other.step(action)
-                got[name].append(2 * wall_single / (time.perf_counter() - t0))
+                walls[name] = time.perf_counter() - t0
             played = envs.call("play", actions[chunk], seed)
+            (wall_after, cpu_after), = single.call("play", actions[chunk], seed)
+            wall_single, cpu_single = 0.5 * (wall_single + wall_after), 0.5 * (cpu_single + cpu_after)
+            for name, wall in walls.items():
+                got[name].append(2 * wall_single / wall)
             wall_independent = max(wall for wall, _ in played)
             cpu_independent = sum(cpu for _, cpu in played)
             got["rate"].append(2 * steps / wall_vector)
