@@ -22,7 +22,9 @@ else that wants it, and only then blocks; gymnasium's own worker then reads the 
 usual (`worker=` is AsyncVectorEnv's hook for this). Two runs of 8 rounds of 300 steps, the four
 vectors in a shuffled order each round: vector_speedup_2 median 1.30 and 1.18 with gymnasium's
 worker, 1.36 / 1.48 / 1.32 and 1.30 / 1.32 / 1.36 polling 2 / 5 / 10 ms (5 ms ahead of
-gymnasium's in 7 of 8 rounds in each run). `poll_s=0` is gymnasium's worker unchanged.
+gymnasium's in 7 and 6 of the 8 rounds); with the single environment in a process of its own,
+env-bench 1.463 against 1.268 (5 of 5 rounds), a scratch run 1.21 against 1.20 (5 of 8): a small
+gain, and never a loss beyond the host's noise. `poll_s=0` is gymnasium's worker unchanged.
 """
 
 from __future__ import annotations
