@@ -40,6 +40,8 @@ import gymnasium as gym
 import numpy as np
 from gymnasium.vector import AsyncVectorEnv
 
+from robotstadium.envs.vector import DEFAULT_POLL_S, pinned_factories, polling_worker
+
 
 class _BenchEnv(gym.Wrapper):
     """The speed environment, which can also play a list of actions by itself (the independent rounds)."""
@@ -73,15 +75,12 @@ class _NoOpSoccerEnv(gym.Env):
         return {k: np.copy(v) for k, v in self._obs.items()}, 0.0, False, False, {}
 
 
-def _vector(make, pin_workers: bool, poll_s: float | None = None):
-    from robotstadium.envs.vector import DEFAULT_POLL_S, pinned_factories, polling_worker
-
-    worker = polling_worker(DEFAULT_POLL_S if poll_s is None else poll_s)
-    return AsyncVectorEnv(pinned_factories([make, make], pin_workers), context="spawn", worker=worker)
+def _vector(make, pin_workers: bool, poll_s: float = DEFAULT_POLL_S):
+    return AsyncVectorEnv(pinned_factories([make, make], pin_workers), context="spawn", worker=polling_worker(poll_s))
 
 
 def vector_overhead_ms(steps: int, seed: int, rounds: int = 3, pin_workers: bool = False,
-                       poll_s: float | None = None) -> float:
+                       poll_s: float = DEFAULT_POLL_S) -> float:
     """Median over rounds of the wall ms per vector step of AsyncVectorEnv over two no-op envs."""
     from robotstadium.envs.bench import walking_actions
 
@@ -131,13 +130,14 @@ def vector_speedup(steps: int, seed: int, rounds: int = 5) -> dict:
     single = AsyncVectorEnv([bench_env], context="spawn")  # only its `play` calls: one message a round
     single.reset(seed=seed)
     envs, pinned, plain = _vector(bench_env, False), _vector(bench_env, True), _vector(bench_env, False, poll_s=0)
+    vectors = {"vector": envs, "pinned": pinned, "plain": plain}
     actions = walking_actions(seed, steps * rounds + 1)
     batch = [{k: np.stack([a[k]] * 2) for k in a} for a in actions]
     got: dict[str, list[float]] = {k: [] for k in ("vector", "independent", "vector_cpu", "independent_cpu",
                                                    "rate", "ms_single", "ms_workers", "ms_main", "ms_independent",
                                                    "vector_over_independent", "pinned", "plain")}
     try:
-        for vector in (envs, pinned, plain):
+        for vector in vectors.values():
             vector.reset(seed=seed)
             vector.step(batch[0])  # the first step pays for compiled kernels and the camera's context
         single.call("play", actions[:1], seed)
@@ -146,20 +146,16 @@ def vector_speedup(steps: int, seed: int, rounds: int = 5) -> dict:
             chunk = slice(1 + k * steps, 1 + (k + 1) * steps)
             (wall_single, cpu_single), = single.call("play", actions[chunk], seed)
             walls: dict[str, float] = {}
-            # the three vectors in a rotating order: the host's speed drifts within a round
-            for name in ("vector", "pinned", "plain", "vector", "pinned")[k % 3:k % 3 + 3]:
+            names = list(vectors)
+            for name in names[k % 3:] + names[:k % 3]:  # a rotating order: the host's speed drifts within a round
                 if name == "vector":
-                    t0, cpu0, workers0 = time.perf_counter(), time.process_time(), processes_cpu_s(workers)
-                    for action in batch[chunk]:
-                        envs.step(action)
-                    wall_vector, cpu_main = time.perf_counter() - t0, time.process_time() - cpu0
-                    workers1 = processes_cpu_s(workers)
-                    continue
-                other = pinned if name == "pinned" else plain
+                    cpu0, workers0 = time.process_time(), processes_cpu_s(workers)
                 t0 = time.perf_counter()
                 for action in batch[chunk]:
-                    other.step(action)
+                    vectors[name].step(action)
                 walls[name] = time.perf_counter() - t0
+                if name == "vector":
+                    cpu_main, workers1 = time.process_time() - cpu0, processes_cpu_s(workers)
             played = envs.call("play", actions[chunk], seed)
             (wall_after, cpu_after), = single.call("play", actions[chunk], seed)
             wall_single, cpu_single = 0.5 * (wall_single + wall_after), 0.5 * (cpu_single + cpu_after)
@@ -167,9 +163,8 @@ def vector_speedup(steps: int, seed: int, rounds: int = 5) -> dict:
                 got[name].append(2 * wall_single / wall)
             wall_independent = max(wall for wall, _ in played)
             cpu_independent = sum(cpu for _, cpu in played)
-            got["rate"].append(2 * steps / wall_vector)
-            got["vector_over_independent"].append(wall_independent / wall_vector)
-            got["vector"].append(2 * wall_single / wall_vector)
+            got["rate"].append(2 * steps / walls["vector"])
+            got["vector_over_independent"].append(wall_independent / walls["vector"])
             got["independent"].append(2 * wall_single / wall_independent)
             got["independent_cpu"].append(2 * (2 * cpu_single) / max(cpu_independent, 1e-9))
             got["ms_single"].append(1e3 * cpu_single / steps)
@@ -180,9 +175,8 @@ def vector_speedup(steps: int, seed: int, rounds: int = 5) -> dict:
                 got["vector_cpu"].append(2 * (2 * cpu_single) / max(cpu_vector, 1e-9))
                 got["ms_workers"].append(1e3 * (workers1 - workers0) / (2 * steps))
     finally:
-        envs.close()
-        pinned.close()
-        plain.close()
+        for vector in vectors.values():
+            vector.close()
         single.close()
     complete = len(got["vector_cpu"]) == rounds
     return {"vector_2_steps_per_s": _median(got["rate"], 2),

@@ -205,7 +205,7 @@ class WalkGenerator:
         the walk's own (they used to stay recovery steps, quick and long, for the whole walk)."""
         if self._recovering:
             self._recovering = False
-            self._recovery_until = max(self._recovery_until, self.steps_taken + 1)
+            self._recovery_until = self.steps_taken + 1
 
     def stop(self) -> None:
         self.stop_requested = True
